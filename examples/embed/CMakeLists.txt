@@ -1,0 +1,5 @@
+add_executable(rptdem_embed embed.cpp)
+target_link_libraries(rptdem_embed PRIVATE rptdem::rptdem rptdem_project_options)
+if(RPTDEM_BUILD_TESTS)
+  add_test(NAME example_embed COMMAND rptdem_embed)
+endif()

@@ -1,0 +1,82 @@
+// rptdem/kinetics/rate_laws.hpp: the RPT rate laws as policies (physics.md 1.2-1.6.4).
+//   sinh_law: s_dot = alpha sinh(beta m)        (exact Eyring; default)
+//   exp_law:  s_dot = (alpha/2) exp(beta m)     (paper Eq. 1), zero below m_cut
+// Each provides the forward law, its inverse and the exact one-step relaxation of
+//   dm/dt = -(k_s alpha / F_n) g(m)   with frozen F_n, for any step size:
+// relax(m0, C) with C = beta k_s alpha dt_RPT / F_n. All arithmetic in double (1.7).
+#pragma once
+
+#include "rptdem/kinetics/rpt_params.hpp"
+
+#include <cmath>
+
+namespace rptdem {
+
+struct sinh_law {
+  static constexpr const char* name = "sinh";
+
+  /// Slip rate [m/s] at mobilised ratio m (odd in m). Overflows to inf for beta|m| > ~710.
+  static double rate(const rpt_params& p, double m) { return p.alpha * std::sinh(p.beta * m); }
+
+  /// Natural log of the rate for m > 0, finite wherever m is (log space, physics.md 1.7).
+  static double log_rate(const rpt_params& p, double m) {
+    const double x = p.beta * m;
+    // ln sinh x = x - ln 2 + log1p(-exp(-2x))
+    return std::log(p.alpha) + x - std::log(2.0) + std::log1p(-std::exp(-2.0 * x));
+  }
+
+  /// m(s_dot) = asinh(s_dot/alpha)/beta with the branches of physics.md 1.5.
+  static double inverse(const rpt_params& p, double sdot) {
+    const double y = std::fabs(sdot) / p.alpha;
+    double a;
+    if (y > 1e4) {
+      a = std::log(2.0 * y) + 0.25 / (y * y);  // asinh for large y without y^2 overflow
+    } else if (y < 1e-8) {
+      a = y;
+    } else {
+      a = std::log(y + std::sqrt(y * y + 1.0));
+    }
+    return std::copysign(a / p.beta, sdot);
+  }
+
+  /// Exact relaxation, physics.md 1.6.4: tanh(beta m1/2) = tanh(beta m0/2) exp(-C), in the
+  /// u = exp(-beta m) form that never saturates. 0 <= m1 <= m0 for m0 >= 0.
+  static double relax(const rpt_params& p, double m0, double c) {
+    const double beta = p.beta;
+    const double u0 = std::exp(-beta * m0);
+    const double q = std::exp(-c);
+    const double e1 = -std::expm1(-c);
+    const double den = (1.0 + q) + u0 * e1;
+    const double u1 = (e1 + u0 * (1.0 + q)) / den;
+    if (u1 < 0.5) return -std::log(u1) / beta;
+    return -std::log1p(-2.0 * q * (-std::expm1(-beta * m0)) / den) / beta;
+  }
+};
+
+struct exp_law {
+  static constexpr const char* name = "exp";
+
+  static double rate(const rpt_params& p, double m) {
+    return m < p.exp_cutoff() ? 0.0 : 0.5 * p.alpha * std::exp(p.beta * m);
+  }
+  static double log_rate(const rpt_params& p, double m) {
+    return std::log(0.5 * p.alpha) + p.beta * m;
+  }
+  /// m(s_dot) = ln(2 s_dot/alpha)/beta, never below 0.
+  static double inverse(const rpt_params& p, double sdot) {
+    if (!(sdot > 0.0)) return 0.0;
+    const double m = std::log(2.0 * sdot / p.alpha) / p.beta;
+    return m > 0.0 ? m : 0.0;
+  }
+  /// Exact solution of the guarded exp law: d(exp(-beta m))/dt is constant, so
+  /// u1 = u0 + C/2; the rate is zero below m_cut, so m stops there.
+  static double relax(const rpt_params& p, double m0, double c) {
+    const double cut = p.exp_cutoff();
+    if (m0 <= cut) return m0;
+    const double u1 = std::exp(-p.beta * m0) + 0.5 * c;
+    const double m1 = -std::log(u1) / p.beta;  // u1 = inf gives -inf, caught below
+    return m1 > cut ? m1 : cut;
+  }
+};
+
+}  // namespace rptdem

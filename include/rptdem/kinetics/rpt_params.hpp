@@ -1,0 +1,53 @@
+// rptdem/kinetics/rpt_params.hpp: the run-time parameters of RPT at a frictional unit.
+#pragma once
+
+#include "rptdem/core/parameter_error.hpp"
+#include "rptdem/kinetics/eyring.hpp"
+
+#include <cstdint>
+
+namespace rptdem {
+
+/// How the RPT kinetics couples to the contact (physics.md 1.6.3).
+enum class coupling : std::uint8_t {
+  slip = 0,              ///< A (default): exact relaxation of F_s after the Coulomb cap
+  rate_friction = 1,     ///< B: Coulomb coefficient from the inverse law of the slip rate
+  friction_ratchet = 2,  ///< C: as A, and the Coulomb coefficient ratchets down to m1
+};
+inline constexpr int coupling_count = 3;
+
+struct rpt_params {
+  double alpha = 0.0;        ///< rate scale alpha [m/s]
+  double beta = 0.0;         ///< force-ratio sensitivity beta [-]
+  coupling variant = coupling::slip;
+  double time_scale = 1.0;   ///< kappa = dt_RPT / dt_DEM [-] (physics.md 1.6.5)
+  double fn_min = 0.0;       ///< below this normal force a unit holds no shear [N]
+  double m_cut = -1.0;       ///< exp law only: no creep below this ratio [-]; < 0 means 3/beta
+  double mu_floor = 0.0;     ///< rate_friction only: lowest Coulomb coefficient [-]
+
+  /// The guard ratio actually used by the exp law.
+  double exp_cutoff() const { return m_cut < 0.0 ? 3.0 / beta : m_cut; }
+
+  void validate() const {
+    check::positive("rpt.alpha", alpha, "m/s");
+    check::positive("rpt.beta", beta, "-");
+    check::enumerator("rpt.variant", variant, coupling_count);
+    check::positive("rpt.time_scale", time_scale, "-");
+    check::non_negative("rpt.fn_min", fn_min, "N");
+    check::finite("rpt.m_cut", m_cut, "-");
+    check::non_negative("rpt.mu_floor", mu_floor, "-");
+  }
+};
+
+/// RPT parameters from Eyring's parameters (validated), with the other fields defaulted.
+inline rpt_params make_rpt(const eyring_params& e, double time_scale = 1.0) {
+  e.validate();
+  rpt_params p;
+  p.alpha = e.alpha();
+  p.beta = e.beta();
+  p.time_scale = time_scale;
+  p.validate();
+  return p;
+}
+
+}  // namespace rptdem
