@@ -16,6 +16,7 @@ concept RateLaw = requires(const rpt_params& p, double x) {
   { L::rate(p, x) } -> std::convertible_to<double>;
   { L::inverse(p, x) } -> std::convertible_to<double>;
   { L::relax(p, x, x) } -> std::convertible_to<double>;
+  { L::drop(p, x, x) } -> std::convertible_to<double>;
 };
 
 /// A kinetics policy of a frictional unit (kinetics/rpt.hpp).

@@ -3,7 +3,9 @@
 //   exp_law:  s_dot = (alpha/2) exp(beta m)     (paper Eq. 1), zero below m_cut
 // Each provides the forward law, its inverse and the exact one-step relaxation of
 //   dm/dt = -(k_s alpha / F_n) g(m)   with frozen F_n, for any step size:
-// relax(m0, C) with C = beta k_s alpha dt_RPT / F_n. All arithmetic in double (1.7).
+// relax(m0, C) with C = beta k_s alpha dt_RPT / F_n, and drop(m0, C) = m0 - m1 computed
+// without cancellation (a creep step is often far below one ulp of m0). All arithmetic in
+// double (physics.md 1.7).
 #pragma once
 
 #include "rptdem/kinetics/rpt_params.hpp"
@@ -51,6 +53,17 @@ struct sinh_law {
     if (u1 < 0.5) return -std::log(u1) / beta;
     return -std::log1p(-2.0 * q * (-std::expm1(-beta * m0)) / den) / beta;
   }
+
+  /// m0 - m1 with full relative precision when the drop is tiny (m0 - m1 from relax() loses
+  /// it to cancellation): m0 - m1 = ln(u1/u0)/beta, u1 - u0 = e1 (1 - u0^2) / den.
+  /// Returns a non-finite value when u0 underflows; the caller then uses m0 - relax().
+  static double drop(const rpt_params& p, double m0, double c) {
+    const double beta = p.beta;
+    const double u0 = std::exp(-beta * m0);
+    const double e1 = -std::expm1(-c);
+    const double den = (1.0 + std::exp(-c)) + u0 * e1;
+    return std::log1p(e1 * (-std::expm1(-2.0 * beta * m0)) / (den * u0)) / beta;
+  }
 };
 
 struct exp_law {
@@ -76,6 +89,13 @@ struct exp_law {
     const double u1 = std::exp(-p.beta * m0) + 0.5 * c;
     const double m1 = -std::log(u1) / p.beta;  // u1 = inf gives -inf, caught below
     return m1 > cut ? m1 : cut;
+  }
+
+  /// m0 - m1 without cancellation: ln(u1/u0)/beta = log1p(C exp(beta m0) / 2)/beta, ignoring
+  /// the cut (the caller only uses it for drops far smaller than m0 - m_cut).
+  static double drop(const rpt_params& p, double m0, double c) {
+    if (m0 <= p.exp_cutoff()) return 0.0;
+    return std::log1p(0.5 * c * std::exp(p.beta * m0)) / p.beta;
   }
 };
 

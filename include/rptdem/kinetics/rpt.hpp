@@ -57,10 +57,16 @@ struct rpt {
     const double m1 = RateLaw::relax(p, m0, c);
     r.m1 = m1;
     if (!(m1 < m0)) return r;
+    // Small drops come from drop() (precise), large ones from m0 - m1 (already precise).
+    double dm = m0 - m1;
+    if (m1 > 0.5 * m0) {
+      const double d = RateLaw::drop(p, m0, c);
+      if (std::isfinite(d) && d >= 0.0 && d <= m0) dm = d;
+    }
     r.factor = std::isfinite(m0) ? m1 / m0 : 0.0;
     const double fs1 = fs * r.factor;
-    r.creep_slip = (fs - fs1) / ks;
-    r.creep_energy = 0.5 * (fs - fs1) * (fs + fs1) / ks;
+    r.creep_slip = std::isfinite(m0) ? dm * fn / ks : fs / ks;
+    r.creep_energy = 0.5 * r.creep_slip * (fs + fs1);  // (fs^2 - fs1^2) / (2 ks)
     r.crept = true;
     return r;
   }
