@@ -3,6 +3,7 @@
 #pragma once
 
 #include "rptdem/core/kinematics.hpp"
+#include "rptdem/kinetics/rate_laws.hpp"
 #include "rptdem/kinetics/rpt_params.hpp"
 
 #include <concepts>
@@ -17,6 +18,7 @@ concept RateLaw = requires(const rpt_params& p, double x) {
   { L::inverse(p, x) } -> std::convertible_to<double>;
   { L::relax(p, x, x) } -> std::convertible_to<double>;
   { L::drop(p, x, x) } -> std::convertible_to<double>;
+  { L::step(p, x, x) } -> std::same_as<relax_step>;
 };
 
 /// A kinetics policy of a frictional unit (kinetics/rpt.hpp).

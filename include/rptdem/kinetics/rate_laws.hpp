@@ -14,6 +14,12 @@
 
 namespace rptdem {
 
+/// One relaxation step: the new ratio and the drop m0 - m1, each to full precision.
+struct relax_step {
+  double m1 = 0.0;
+  double drop = 0.0;
+};
+
 struct sinh_law {
   static constexpr const char* name = "sinh";
 
@@ -43,26 +49,31 @@ struct sinh_law {
 
   /// Exact relaxation, physics.md 1.6.4: tanh(beta m1/2) = tanh(beta m0/2) exp(-C), in the
   /// u = exp(-beta m) form that never saturates. 0 <= m1 <= m0 for m0 >= 0.
-  static double relax(const rpt_params& p, double m0, double c) {
-    const double beta = p.beta;
-    const double u0 = std::exp(-beta * m0);
-    const double q = std::exp(-c);
-    const double e1 = -std::expm1(-c);
-    const double den = (1.0 + q) + u0 * e1;
-    const double u1 = (e1 + u0 * (1.0 + q)) / den;
-    if (u1 < 0.5) return -std::log(u1) / beta;
-    return -std::log1p(-2.0 * q * (-std::expm1(-beta * m0)) / den) / beta;
-  }
+  static double relax(const rpt_params& p, double m0, double c) { return step(p, m0, c).m1; }
 
   /// m0 - m1 with full relative precision when the drop is tiny (m0 - m1 from relax() loses
   /// it to cancellation): m0 - m1 = ln(u1/u0)/beta, u1 - u0 = e1 (1 - u0^2) / den.
   /// Returns a non-finite value when u0 underflows; the caller then uses m0 - relax().
-  static double drop(const rpt_params& p, double m0, double c) {
+  static double drop(const rpt_params& p, double m0, double c) { return step(p, m0, c).drop; }
+
+  /// relax() and drop() together, sharing the transcendental functions (the hot path).
+  static relax_step step(const rpt_params& p, double m0, double c) {
     const double beta = p.beta;
     const double u0 = std::exp(-beta * m0);
+    const double one_minus_u0 = -std::expm1(-beta * m0);
     const double e1 = -std::expm1(-c);
-    const double den = (1.0 + std::exp(-c)) + u0 * e1;
-    return std::log1p(e1 * (-std::expm1(-2.0 * beta * m0)) / (den * u0)) / beta;
+    const double q = c < 0.25 ? 1.0 - e1 : std::exp(-c);  // one exp saved where 1 - e1 is exact to an ulp
+    const double den = (1.0 + q) + u0 * e1;
+    const double u1 = (e1 + u0 * (1.0 + q)) / den;
+    relax_step r;
+    r.m1 = u1 < 0.5 ? -std::log(u1) / beta : -std::log1p(-2.0 * q * one_minus_u0 / den) / beta;
+    if (r.m1 > 0.5 * m0) {
+      r.drop = std::log1p(e1 * one_minus_u0 * (1.0 + u0) / (den * u0)) / beta;
+      if (!(r.drop >= 0.0 && r.drop <= m0)) r.drop = m0 - r.m1;  // u0 underflowed
+    } else {
+      r.drop = m0 - r.m1;
+    }
+    return r;
   }
 };
 
@@ -96,6 +107,17 @@ struct exp_law {
   static double drop(const rpt_params& p, double m0, double c) {
     if (m0 <= p.exp_cutoff()) return 0.0;
     return std::log1p(0.5 * c * std::exp(p.beta * m0)) / p.beta;
+  }
+
+  static relax_step step(const rpt_params& p, double m0, double c) {
+    relax_step r;
+    r.m1 = relax(p, m0, c);
+    r.drop = m0 - r.m1;
+    if (r.m1 > 0.5 * m0) {
+      const double d = drop(p, m0, c);
+      if (d >= 0.0 && d <= m0) r.drop = d;
+    }
+    return r;
   }
 };
 

@@ -54,15 +54,11 @@ struct rpt {
     }
     const double m0 = fs / fn;
     const double c = p.beta * ks * (p.alpha * p.time_scale) * dt / fn;
-    const double m1 = RateLaw::relax(p, m0, c);
+    const relax_step st = RateLaw::step(p, m0, c);
+    const double m1 = st.m1;
     r.m1 = m1;
     if (!(m1 < m0)) return r;
-    // Small drops come from drop() (precise), large ones from m0 - m1 (already precise).
-    double dm = m0 - m1;
-    if (m1 > 0.5 * m0) {
-      const double d = RateLaw::drop(p, m0, c);
-      if (std::isfinite(d) && d >= 0.0 && d <= m0) dm = d;
-    }
+    const double dm = st.drop;
     r.factor = std::isfinite(m0) ? m1 / m0 : 0.0;
     const double fs1 = fs * r.factor;
     r.creep_slip = std::isfinite(m0) ? dm * fn / ks : fs / ks;

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Builds everything with warnings as errors, runs the whole test suite with ctest, then
+# builds and runs the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Build trees: build/ and build-sanitize/ (override with RPTDEM_BUILD_DIR).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install_deps.sh
+jobs=$(nproc 2> /dev/null || echo 2)
+build=${RPTDEM_BUILD_DIR:-build}
+
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+cmake --build "$build" -j "$jobs"
+ctest --test-dir "$build" --output-on-failure -j "$jobs"
+
+# Second pass: unit tests under ASan + UBSan (any report aborts the run).
+san="$build-sanitize"
+cmake -S . -B "$san" -DCMAKE_BUILD_TYPE=Debug -DRPTDEM_SANITIZE=ON \
+  -DRPTDEM_BUILD_BENCHMARKS=OFF -DRPTDEM_BUILD_EXAMPLES=ON > /dev/null
+targets=(rptdem_unit_tests)
+for t in rptdem_engine_io_tests rptdem_tools_tests; do
+  if cmake --build "$san" --target help | grep -q "^\.\.\. $t\$"; then targets+=("$t"); fi
+done
+cmake --build "$san" -j "$jobs" --target "${targets[@]}"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+for t in "${targets[@]}"; do
+  bin=$(find "$san" -type f -name "$t" -perm -u+x | head -n 1)
+  echo "sanitizers: $t"
+  "$bin"
+done
+echo "run_tests: all passed (ctest and sanitizers)"
