@@ -1,0 +1,27 @@
+# The example engine's I/O layer: config, CLI, CSV, JSON, VTK, plots, checkpoint, progress.
+# Headers are included as "io/<name>.hpp" (include root: examples/engine).
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(rptdem_engine_io STATIC
+  src/checkpoint.cpp
+  src/cli.cpp
+  src/config.cpp
+  src/files.cpp
+  src/history.cpp
+  src/output.cpp
+  src/plots.cpp
+  src/progress.cpp
+  src/summary.cpp
+  src/vtk.cpp)
+target_include_directories(rptdem_engine_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_features(rptdem_engine_io PUBLIC cxx_std_20)
+# json appears in summary.hpp; toml++ and CLI11 stay inside the sources.
+target_link_libraries(rptdem_engine_io
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11)
+# -Werror (and the sanitizers) for our own sources, whenever the project defines them.
+if(TARGET rptdem_project_options)
+  target_link_libraries(rptdem_engine_io PRIVATE rptdem_project_options)
+endif()

@@ -1,0 +1,63 @@
+// io/cli.hpp: the command line every engine program shares, parsed with CLI11.
+//
+//     prog [--config FILE] [--preset NAME] [--set key=value]... [--out DIR]
+//          [--restart FILE] [--threads N] [--quiet] [--keys] [--help]
+//
+//     int main(int argc, char** argv) {
+//       auto cl = rptdem::io::parse_cli(argc, argv, {.program = "ucmct",
+//                                                   .description = "UCMCT on slate",
+//                                                   .default_out = "out/ucmct",
+//                                                   .keys = &my_schema});
+//       if (cl.should_exit) { (cl.exit_code ? std::cerr : std::cout) << cl.message; return cl.exit_code; }
+//       auto cfg = rptdem::io::config::resolve(my_schema, cl.options.sources());
+//       ...
+//     }
+#pragma once
+
+#include "io/config.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rptdem::io {
+
+/// What the user asked for.
+struct cli_options {
+  std::filesystem::path config_file{};  ///< --config FILE ("" = none)
+  std::string preset{};                ///< --preset NAME ("" = none)
+  std::vector<std::string> overrides{};  ///< --set key=value, in command-line order (repeatable)
+  std::filesystem::path out_dir{};     ///< --out DIR (default: cli_info::default_out)
+  std::filesystem::path restart{};     ///< --restart FILE: a checkpoint to resume ("" = none)
+  int threads = 0;                     ///< --threads N (N >= 1); 0 = not given, host default
+  bool quiet = false;                  ///< --quiet: no progress line
+
+  /// The config layers these options name (preset, file, overrides), for config::resolve.
+  config_sources sources() const { return {preset, config_file, overrides}; }
+};
+
+/// Program-specific text and defaults for the parser.
+struct cli_info {
+  std::string program = "rptdem";                  ///< name shown in the usage line
+  std::string description{};                       ///< paragraph shown by --help
+  std::filesystem::path default_out = "out";       ///< --out when not given
+  const schema* keys = nullptr;                    ///< if set, --keys lists its keys and presets
+};
+
+/// Outcome of parsing. When `should_exit` is true the program should print `message`
+/// (to stdout if exit_code == 0: --help, --keys; to stderr otherwise: a usage error) and
+/// return `exit_code`. Parsing never prints and never throws for user errors.
+struct cli_result {
+  cli_options options{};
+  bool should_exit = false;
+  int exit_code = 0;
+  std::string message{};
+};
+
+/// Parses argv. Errors (unknown option, missing argument, `--set` without '=' or with an
+/// empty key, `--threads` not a positive integer, stray positional arguments) give
+/// should_exit, exit_code 2 and a message that names the offending argument and ends with
+/// "Run with --help for more information.".
+cli_result parse_cli(int argc, const char* const* argv, const cli_info& info = {});
+
+}  // namespace rptdem::io

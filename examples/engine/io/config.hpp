@@ -1,0 +1,176 @@
+// io/config.hpp: a configuration schema the host declares, and a resolved configuration
+// layered from four sources, later ones winning:
+//
+//     schema defaults  <-  preset  <-  config file (TOML)  <-  --set key=value overrides
+//
+// A preset is a TOML table `[preset.NAME]` inside the config file, or a TOML text the host
+// registers in the schema (the file's table wins if both exist). Every key must be declared:
+// an unknown key, a value of the wrong type, or a value its check rejects throws
+// rptdem::io::config_error naming the key and the source it came from. See docs/engine_io.md.
+//
+//     rptdem::io::schema s;
+//     s.real("sample.width", 0.05, "m", "specimen width", rptdem::io::checks::positive());
+//     s.integer("run.seed", 1, "-", "random seed");
+//     s.add_preset("quick", "sample.width = 0.02\n");
+//     auto cfg = rptdem::io::config::resolve(s, {.preset = "quick", .file = "ucmct.toml",
+//                                                 .overrides = {"sample.width=0.03"}});
+//     double w = cfg.get<double>("sample.width");     // 0.03, origin "--set sample.width=0.03"
+//     write_text_file(out / "config.toml", cfg.to_toml());
+#pragma once
+
+#include "io/errors.hpp"
+#include "io/files.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace rptdem::io {
+
+/// The five value types a key can have. TOML integers are accepted where a double is
+/// expected (and in arrays of double); nothing else converts implicitly.
+enum class value_type { real, integer, boolean, string, real_array };
+
+/// "double", "int", "bool", "string", "array of double": the words error messages use.
+std::string_view type_name(value_type t) noexcept;
+
+/// One value; the alternative held always matches the key's value_type.
+using value = std::variant<double, std::int64_t, bool, std::string, std::vector<double>>;
+
+/// A check on a value: returns "" when the value is acceptable, else the requirement it
+/// violates ("must be > 0"), which the error message quotes.
+using value_check = std::function<std::string(const value&)>;
+
+/// Ready-made checks. Numeric checks apply to double and int keys and to every element of an
+/// array of double; they also reject NaN and infinities.
+namespace checks {
+value_check finite();
+value_check positive();                              ///< > 0
+value_check non_negative();                          ///< >= 0
+value_check in_range(double lo, double hi);          ///< lo <= v <= hi
+value_check one_of(std::vector<std::string> words);  ///< string keys: one of the words
+value_check non_empty();                             ///< strings and arrays: not empty
+}  // namespace checks
+
+/// A declared key.
+struct key_spec {
+  std::string key{};        ///< dotted path, e.g. "sample.width" (TOML table sample, key width)
+  value_type type{};        ///< its type
+  value default_value{};    ///< its default (must hold the right alternative)
+  std::string unit{};       ///< SI unit, "-" for dimensionless, "" for strings and flags
+  std::string description{};  ///< one line, shown by `--keys` and written into config.toml
+  value_check check{};      ///< optional; empty = any value of the right type
+};
+
+/// The set of keys a host accepts, with their defaults, and the presets it registers.
+/// Keys are dotted paths of letters, digits, '_' and '-'; a key may not be a prefix table of
+/// another ("a" and "a.b" cannot both exist); the table name "preset" is reserved.
+/// Declaration errors are programming errors and throw std::invalid_argument.
+class schema {
+ public:
+  schema& add(key_spec spec);
+  schema& real(std::string key, double def, std::string unit, std::string description,
+               value_check check = {});
+  schema& integer(std::string key, std::int64_t def, std::string unit, std::string description,
+                  value_check check = {});
+  schema& boolean(std::string key, bool def, std::string description);
+  schema& string(std::string key, std::string def, std::string description,
+                 value_check check = {});
+  schema& real_array(std::string key, std::vector<double> def, std::string unit,
+                     std::string description, value_check check = {});
+
+  /// Registers a preset as TOML text (same syntax as a config file, without the
+  /// `[preset.NAME]` header). The text is parsed and checked when the preset is applied.
+  schema& add_preset(std::string name, std::string toml_text);
+
+  /// The key's spec, or nullptr if undeclared.
+  const key_spec* find(std::string_view key) const;
+  /// Declared keys in declaration order.
+  const std::vector<key_spec>& keys() const noexcept { return keys_; }
+  /// Registered presets by name.
+  const std::map<std::string, std::string, std::less<>>& presets() const noexcept {
+    return presets_;
+  }
+  /// A human-readable table of all keys (key, type, default, unit, description) and the
+  /// registered presets, for `--keys`.
+  std::string describe() const;
+
+ private:
+  std::vector<key_spec> keys_;
+  std::map<std::string, std::string, std::less<>> presets_;
+};
+
+/// Where the layers come from. Empty members are skipped.
+struct config_sources {
+  std::string preset{};                ///< preset name ("" = none)
+  std::filesystem::path file{};        ///< TOML config file ("" = none)
+  std::vector<std::string> overrides{};  ///< "key=value", value parsed as TOML (see apply_override)
+};
+
+/// A fully resolved configuration: every declared key has exactly one value, typed.
+/// Holds its own copy of the schema.
+class config {
+ public:
+  /// Schema defaults only (each value's origin is "default").
+  explicit config(schema s);
+
+  /// The whole precedence chain: defaults <- preset <- file <- overrides.
+  /// The preset is searched first in the file's `[preset.NAME]` table, then in the schema's
+  /// registered presets; an unknown preset name throws config_error listing the known ones.
+  static config resolve(const schema& s, const config_sources& sources);
+
+  /// Applies the preset `name`: from `file`'s `[preset.NAME]` table if `file` is given and has
+  /// it, else from the schema's registered preset.
+  void apply_preset(std::string_view name, const std::filesystem::path& file = {});
+  /// Applies a TOML file's keys; its `[preset.*]` tables are skipped (they are definitions).
+  void apply_file(const std::filesystem::path& file);
+  /// Applies TOML text (e.g. a config.toml stored in a checkpoint); `origin` names it in errors.
+  void apply_toml(std::string_view toml_text, std::string_view origin);
+  /// Applies one "key=value" override. The value is parsed as a TOML value
+  /// (`1e-3`, `true`, `"text"`, `[0.5, 0.6]`); for string keys an unquoted word is also
+  /// accepted (`--set case.name=slate`). Key and value are trimmed of surrounding blanks.
+  void apply_override(std::string_view key_equals_value);
+  /// Sets one value programmatically (type-checked and checked like any other source).
+  void set(std::string_view key, value v, std::string_view origin = "program");
+
+  /// Typed getter. T is double, std::int64_t, int (range-checked), bool, std::string or
+  /// std::vector<double>, and must match the key's declared type (int/int64 for integer keys);
+  /// otherwise, or for an undeclared key, throws config_error.
+  template <class T>
+  T get(std::string_view key) const;
+
+  /// The raw value and where it came from.
+  const value& raw(std::string_view key) const;
+  const std::string& origin(std::string_view key) const;
+
+  const schema& keys() const noexcept { return schema_; }
+
+  /// The resolved configuration as TOML, grouped in tables, each key commented with its unit,
+  /// description and origin; doubles in shortest round-trip form, so reading it back
+  /// (apply_toml / apply_file) reproduces every value bit for bit.
+  std::string to_toml() const;
+
+ private:
+  struct entry {
+    value v;
+    std::string origin;
+  };
+  const entry& at(std::string_view key) const;
+  [[noreturn]] void unknown_key(std::string_view key, std::string_view origin) const;
+  schema schema_;
+  std::map<std::string, entry, std::less<>> values_;
+};
+
+extern template double config::get<double>(std::string_view) const;
+extern template std::int64_t config::get<std::int64_t>(std::string_view) const;
+extern template int config::get<int>(std::string_view) const;
+extern template bool config::get<bool>(std::string_view) const;
+extern template std::string config::get<std::string>(std::string_view) const;
+extern template std::vector<double> config::get<std::vector<double>>(std::string_view) const;
+
+}  // namespace rptdem::io

@@ -1,0 +1,76 @@
+// The shared command line, parsed with CLI11; messages are returned, never printed.
+#include "io/cli.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <sstream>
+
+namespace rptdem::io {
+
+cli_result parse_cli(int argc, const char* const* argv, const cli_info& info) {
+  cli_result r;
+  cli_options& o = r.options;
+  o.out_dir = info.default_out;
+  std::string config_file, out_dir = info.default_out.string(), restart;
+  bool list_keys = false;
+
+  CLI::App app{info.description, info.program};
+  app.footer(
+      "Configuration layers, later winning: schema defaults < --preset < --config file < --set.\n"
+      "Values given to --set are TOML: --set sample.width=0.05 --set stages.ratio=[0.5,0.6]\n"
+      "--set case.name=slate (an unquoted word is accepted for string keys).");
+  // Validators with an empty description, so --help shows "FILE", not "FILE:FILE".
+  CLI::Validator existing_file = CLI::ExistingFile;
+  existing_file.description("");
+  CLI::Validator thread_count = CLI::Range(1, 4096);
+  thread_count.description("");
+  app.add_option("--config", config_file, "TOML configuration file")
+      ->check(existing_file)
+      ->type_name("FILE");
+  app.add_option("--preset", o.preset, "named preset: [preset.NAME] in the config file or built in")
+      ->type_name("NAME");
+  const CLI::Validator key_value(
+      [](std::string& s) -> std::string {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos) return "'" + s + "' is not key=value";
+        if (s.find_first_not_of(" \t") == eq) return "'" + s + "' has an empty key";
+        return {};
+      },
+      "");
+  app.add_option("--set", o.overrides, "override one config key (repeatable), value in TOML")
+      ->allow_extra_args(false)
+      ->check(key_value)
+      ->type_name("KEY=VALUE");
+  app.add_option("--out", out_dir, "output directory")->type_name("DIR")->capture_default_str();
+  app.add_option("--restart", restart, "resume from this checkpoint")
+      ->check(existing_file)
+      ->type_name("FILE");
+  app.add_option("--threads", o.threads, "number of OpenMP threads (default: the runtime's)")
+      ->check(thread_count)
+      ->type_name("N");
+  app.add_flag("--quiet,-q", o.quiet, "no progress line");
+  if (info.keys) app.add_flag("--keys", list_keys, "list the configuration keys and presets, then exit");
+
+  std::ostringstream out, err;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    r.should_exit = true;
+    r.exit_code = app.exit(e, out, err);
+    r.message = r.exit_code == 0 ? out.str() : err.str();
+    if (r.exit_code != 0 && r.message.find("--help") == std::string::npos)
+      r.message += "Run with --help for more information.\n";
+    return r;
+  }
+  o.config_file = config_file;
+  o.out_dir = out_dir;
+  o.restart = restart;
+  if (list_keys) {
+    r.should_exit = true;
+    r.exit_code = 0;
+    r.message = info.keys->describe();
+  }
+  return r;
+}
+
+}  // namespace rptdem::io

@@ -1,0 +1,587 @@
+// Schema, layered resolution and TOML round trip of the engine's configuration.
+#include "io/config.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace rptdem::io {
+
+namespace fs = std::filesystem;
+
+std::string_view type_name(value_type t) noexcept {
+  switch (t) {
+    case value_type::real: return "double";
+    case value_type::integer: return "int";
+    case value_type::boolean: return "bool";
+    case value_type::string: return "string";
+    case value_type::real_array: return "array of double";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr std::string_view reserved_table = "preset";
+
+value_type type_of(const value& v) { return static_cast<value_type>(v.index()); }
+
+std::string toml_string_literal(std::string_view s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (c < 0x20 || c == 0x7f) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        } else {
+          out += static_cast<char>(c);
+        }
+    }
+  }
+  return out + "\"";
+}
+
+// TOML needs a '.' or exponent to read a number back as a float.
+std::string toml_double(double d) {
+  std::string s = format_double(d);
+  if (s.find_first_of(".eEn") == std::string::npos && s != "inf" && s != "-inf") s += ".0";
+  return s;
+}
+
+// The value as TOML text (also used in error messages).
+std::string to_toml_literal(const value& v) {
+  switch (type_of(v)) {
+    case value_type::real: return toml_double(std::get<double>(v));
+    case value_type::integer: return std::to_string(std::get<std::int64_t>(v));
+    case value_type::boolean: return std::get<bool>(v) ? "true" : "false";
+    case value_type::string: return toml_string_literal(std::get<std::string>(v));
+    case value_type::real_array: {
+      std::string s = "[";
+      const auto& a = std::get<std::vector<double>>(v);
+      for (std::size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + toml_double(a[i]);
+      return s + "]";
+    }
+  }
+  return "?";
+}
+
+std::string_view toml_type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "table";
+    case toml::node_type::array: return "array";
+    case toml::node_type::string: return "string";
+    case toml::node_type::integer: return "int";
+    case toml::node_type::floating_point: return "double";
+    case toml::node_type::boolean: return "bool";
+    case toml::node_type::date: return "date";
+    case toml::node_type::time: return "time";
+    case toml::node_type::date_time: return "date-time";
+    default: return "nothing";
+  }
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string from(std::string_view origin) { return " (from " + std::string(origin) + ")"; }
+
+[[noreturn]] void fail(std::string_view key, std::string_view origin, const std::string& what) {
+  throw config_error(std::string(key), std::string(origin), "rptdem config: " + what);
+}
+
+std::string quote(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+// A comment must stay on its line.
+std::string one_line(std::string s) {
+  std::replace_if(s.begin(), s.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+  return s;
+}
+
+bool valid_key_component(std::string_view c) {
+  if (c.empty()) return false;
+  return std::all_of(c.begin(), c.end(), [](char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+           ch == '_' || ch == '-';
+  });
+}
+
+std::vector<std::string_view> split_key(std::string_view key) {
+  std::vector<std::string_view> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot == std::string_view::npos ? dot : dot - start));
+    if (dot == std::string_view::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+// True if `prefix` names a table containing `key` ("a" is a table prefix of "a.b").
+bool is_table_prefix(std::string_view prefix, std::string_view key) {
+  return key.size() > prefix.size() && key.substr(0, prefix.size()) == prefix &&
+         key[prefix.size()] == '.';
+}
+
+std::string_view trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+toml::table parse_toml(std::string_view text, std::string_view origin) {
+  try {
+    return toml::parse(text);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << "cannot parse " << origin << " at line " << e.source().begin.line << ", column "
+       << e.source().begin.column << ": " << e.description();
+    fail("", origin, os.str());
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- checks
+
+namespace checks {
+namespace {
+// Applies a numeric predicate to a double, an int, or each element of an array.
+value_check numeric(std::function<bool(double)> ok, std::string requirement) {
+  return [ok = std::move(ok), requirement = std::move(requirement)](const value& v) {
+    auto good = [&](double d) { return std::isfinite(d) && ok(d); };
+    if (const auto* d = std::get_if<double>(&v)) return good(*d) ? std::string() : requirement;
+    if (const auto* i = std::get_if<std::int64_t>(&v))
+      return good(static_cast<double>(*i)) ? std::string() : requirement;
+    if (const auto* a = std::get_if<std::vector<double>>(&v)) {
+      for (double d : *a)
+        if (!good(d)) return "every element " + requirement;
+    }
+    return std::string();
+  };
+}
+}  // namespace
+
+value_check finite() {
+  return numeric([](double) { return true; }, "must be finite");
+}
+value_check positive() {
+  return numeric([](double d) { return d > 0; }, "must be > 0");
+}
+value_check non_negative() {
+  return numeric([](double d) { return d >= 0; }, "must be >= 0");
+}
+value_check in_range(double lo, double hi) {
+  return numeric([lo, hi](double d) { return d >= lo && d <= hi; },
+                 "must lie in [" + format_double(lo) + ", " + format_double(hi) + "]");
+}
+value_check one_of(std::vector<std::string> words) {
+  return [words = std::move(words)](const value& v) {
+    const auto* s = std::get_if<std::string>(&v);
+    if (!s || std::find(words.begin(), words.end(), *s) != words.end()) return std::string();
+    std::string r = "must be one of:";
+    for (const auto& w : words) r += " " + w;
+    return r;
+  };
+}
+value_check non_empty() {
+  return [](const value& v) {
+    if (const auto* s = std::get_if<std::string>(&v); s && s->empty()) return std::string("must not be empty");
+    if (const auto* a = std::get_if<std::vector<double>>(&v); a && a->empty())
+      return std::string("must not be empty");
+    return std::string();
+  };
+}
+}  // namespace checks
+
+// ---------------------------------------------------------------- schema
+
+schema& schema::add(key_spec spec) {
+  const std::string& k = spec.key;
+  auto bad = [&](const std::string& why) {
+    throw std::invalid_argument("rptdem config schema: key '" + k + "' " + why);
+  };
+  const auto parts = split_key(k);
+  if (!std::all_of(parts.begin(), parts.end(), valid_key_component))
+    bad("is not a dotted path of [A-Za-z0-9_-] words");
+  if (parts.front() == reserved_table) bad("uses the reserved table name 'preset'");
+  for (const auto& other : keys_) {
+    if (other.key == k) bad("is declared twice");
+    if (is_table_prefix(other.key, k) || is_table_prefix(k, other.key))
+      bad("clashes with key '" + other.key + "' (a key cannot also be a table)");
+  }
+  if (type_of(spec.default_value) != spec.type)
+    bad("has a default of the wrong type (expected " + std::string(type_name(spec.type)) + ")");
+  if (spec.check) {
+    const std::string why = spec.check(spec.default_value);
+    if (!why.empty()) bad("has a default that fails its check: " + why);
+  }
+  keys_.push_back(std::move(spec));
+  return *this;
+}
+
+schema& schema::real(std::string key, double def, std::string unit, std::string description,
+                     value_check check) {
+  return add({std::move(key), value_type::real, def, std::move(unit), std::move(description),
+              std::move(check)});
+}
+schema& schema::integer(std::string key, std::int64_t def, std::string unit,
+                        std::string description, value_check check) {
+  return add({std::move(key), value_type::integer, def, std::move(unit), std::move(description),
+              std::move(check)});
+}
+schema& schema::boolean(std::string key, bool def, std::string description) {
+  return add({std::move(key), value_type::boolean, def, "", std::move(description), {}});
+}
+schema& schema::string(std::string key, std::string def, std::string description,
+                       value_check check) {
+  return add({std::move(key), value_type::string, std::move(def), "", std::move(description),
+              std::move(check)});
+}
+schema& schema::real_array(std::string key, std::vector<double> def, std::string unit,
+                           std::string description, value_check check) {
+  return add({std::move(key), value_type::real_array, std::move(def), std::move(unit),
+              std::move(description), std::move(check)});
+}
+
+schema& schema::add_preset(std::string name, std::string toml_text) {
+  if (!valid_key_component(name))
+    throw std::invalid_argument("rptdem config schema: preset name '" + name +
+                                "' is not a [A-Za-z0-9_-] word");
+  presets_[std::move(name)] = std::move(toml_text);
+  return *this;
+}
+
+const key_spec* schema::find(std::string_view key) const {
+  for (const auto& s : keys_)
+    if (s.key == key) return &s;
+  return nullptr;
+}
+
+std::string schema::describe() const {
+  std::size_t wk = 3, wt = 4, wd = 7;
+  for (const auto& s : keys_) {
+    wk = std::max(wk, s.key.size());
+    wt = std::max(wt, type_name(s.type).size());
+    wd = std::max(wd, std::min<std::size_t>(to_toml_literal(s.default_value).size(), 24));
+  }
+  std::ostringstream os;
+  auto pad = [](std::string s, std::size_t w) {
+    if (s.size() < w) s.append(w - s.size(), ' ');
+    return s;
+  };
+  os << pad("key", wk) << "  " << pad("type", wt) << "  " << pad("default", wd)
+     << "  unit  description\n";
+  for (const auto& s : keys_) {
+    os << pad(s.key, wk) << "  " << pad(std::string(type_name(s.type)), wt) << "  "
+       << pad(to_toml_literal(s.default_value), wd) << "  " << pad(s.unit.empty() ? "" : "[" + s.unit + "]", 4)
+       << "  " << s.description << "\n";
+  }
+  if (!presets_.empty()) {
+    os << "\npresets:";
+    for (const auto& [name, text] : presets_) os << " " << name;
+    os << "\n";
+  }
+  return os.str();
+}
+
+// ---------------------------------------------------------------- config
+
+config::config(schema s) : schema_(std::move(s)) {
+  for (const auto& k : schema_.keys()) values_[k.key] = {k.default_value, "default"};
+}
+
+config config::resolve(const schema& s, const config_sources& src) {
+  config c(s);
+  if (!src.preset.empty()) c.apply_preset(src.preset, src.file);
+  if (!src.file.empty()) c.apply_file(src.file);
+  for (const auto& o : src.overrides) c.apply_override(o);
+  return c;
+}
+
+namespace {
+
+// Converts a TOML node to the key's type, or explains why not.
+value convert(const toml::node& n, const key_spec& spec, std::string_view origin) {
+  auto wrong = [&](std::string_view got) -> value {
+    fail(spec.key, origin,
+         "key " + quote(spec.key) + from(origin) + ": expected " +
+             std::string(type_name(spec.type)) + ", got " + std::string(got));
+  };
+  switch (spec.type) {
+    case value_type::real:
+      if (auto f = n.as_floating_point()) return f->get();
+      if (auto i = n.as_integer()) return static_cast<double>(i->get());
+      return wrong(toml_type_name(n));
+    case value_type::integer:
+      if (auto i = n.as_integer()) return static_cast<std::int64_t>(i->get());
+      return wrong(toml_type_name(n));
+    case value_type::boolean:
+      if (auto b = n.as_boolean()) return b->get();
+      return wrong(toml_type_name(n));
+    case value_type::string:
+      if (auto s = n.as_string()) return s->get();
+      return wrong(toml_type_name(n));
+    case value_type::real_array: {
+      const auto* a = n.as_array();
+      if (!a) return wrong(toml_type_name(n));
+      std::vector<double> out;
+      for (const auto& e : *a) {
+        if (auto f = e.as_floating_point()) out.push_back(f->get());
+        else if (auto i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
+        else return wrong("array containing " + std::string(toml_type_name(e)));
+      }
+      return out;
+    }
+  }
+  return wrong("?");
+}
+
+}  // namespace
+
+void config::unknown_key(std::string_view key, std::string_view origin) const {
+  std::string msg = "unknown key " + quote(key) + from(origin);
+  const key_spec* best = nullptr;
+  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  for (const auto& k : schema_.keys()) {
+    const std::size_t d = edit_distance(k.key, key);
+    if (d < best_d) best_d = d, best = &k;
+  }
+  if (best && best_d <= std::max<std::size_t>(2, key.size() / 4))
+    msg += "; did you mean " + quote(best->key) + "?";
+  fail(key, origin, msg);
+}
+
+void config::set(std::string_view key, value v, std::string_view origin) {
+  const key_spec* spec = schema_.find(key);
+  if (!spec) unknown_key(key, origin);
+  if (type_of(v) != spec->type) {
+    // Programmatic set(): same rule as TOML, an int is accepted for a double.
+    if (spec->type == value_type::real && type_of(v) == value_type::integer)
+      v = static_cast<double>(std::get<std::int64_t>(v));
+    else
+      fail(key, origin,
+           "key " + quote(key) + from(origin) + ": expected " +
+               std::string(type_name(spec->type)) + ", got " +
+               std::string(type_name(type_of(v))));
+  }
+  if (spec->check) {
+    const std::string why = spec->check(v);
+    if (!why.empty()) {
+      const std::string unit = spec->unit.empty() ? "" : " [" + spec->unit + "]";
+      fail(key, origin,
+           "key " + quote(key) + " = " + to_toml_literal(v) + unit + from(origin) +
+               " is invalid: " + why);
+    }
+  }
+  values_[spec->key] = {std::move(v), std::string(origin)};
+}
+
+namespace {
+
+// Walks a TOML table depth first, calling f(dotted_key, node) for every non-table node.
+template <class F>
+void for_each_leaf(const toml::table& t, const std::string& prefix, bool skip_presets,
+                   std::string_view origin, F&& f) {
+  for (const auto& [k, node] : t) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (skip_presets && prefix.empty() && k.str() == reserved_table) {
+      // Only [preset.NAME] tables may live there; `preset = "x"` would be silently ignored.
+      const auto* presets = node.as_table();
+      bool all_tables = presets != nullptr;
+      if (presets)
+        for (const auto& [name, p] : *presets) all_tables = all_tables && p.is_table();
+      if (!all_tables)
+        fail(key, origin,
+             "'preset' is reserved for [preset.NAME] tables" + from(origin) +
+                 "; choose a preset with --preset NAME");
+      continue;
+    }
+    if (const auto* sub = node.as_table()) for_each_leaf(*sub, key, false, origin, f);
+    else f(key, node);
+  }
+}
+
+}  // namespace
+
+void config::apply_toml(std::string_view text, std::string_view origin) {
+  const toml::table t = parse_toml(text, origin);
+  for_each_leaf(t, "", true, origin, [&](const std::string& key, const toml::node& n) {
+    const key_spec* spec = schema_.find(key);
+    if (!spec) unknown_key(key, origin);
+    set(key, convert(n, *spec, origin), origin);
+  });
+}
+
+void config::apply_file(const fs::path& file) {
+  const std::string origin = "file " + quote(file.string());
+  std::string text;
+  try {
+    text = read_text_file(file);
+  } catch (const io_error&) {
+    fail("", origin, "cannot read config " + origin);
+  }
+  apply_toml(text, origin);
+}
+
+void config::apply_preset(std::string_view name, const fs::path& file) {
+  if (!file.empty()) {
+    const std::string file_origin = "file " + quote(file.string());
+    std::string text;
+    try {
+      text = read_text_file(file);
+    } catch (const io_error&) {
+      fail("", file_origin, "cannot read config " + file_origin);
+    }
+    const toml::table t = parse_toml(text, file_origin);
+    if (const auto* p = t["preset"][name].as_table()) {
+      const std::string origin = "preset " + quote(name) + " in " + file_origin;
+      for_each_leaf(*p, "", false, origin, [&](const std::string& key, const toml::node& n) {
+        const key_spec* spec = schema_.find(key);
+        if (!spec) unknown_key(key, origin);
+        set(key, convert(n, *spec, origin), origin);
+      });
+      return;
+    }
+  }
+  const auto it = schema_.presets().find(name);
+  if (it == schema_.presets().end()) {
+    std::string known;
+    for (const auto& [n, text] : schema_.presets()) known += (known.empty() ? "" : ", ") + n;
+    fail("", "preset " + quote(name),
+         "unknown preset " + quote(name) + (file.empty() ? "" : " (not in file " + quote(file.string()) + " either)") +
+             "; known presets: " + (known.empty() ? "none" : known));
+  }
+  apply_toml(it->second, "preset " + quote(name));
+}
+
+void config::apply_override(std::string_view kv) {
+  const std::string origin = "--set " + std::string(kv);
+  const auto eq = kv.find('=');
+  if (eq == std::string_view::npos) fail("", origin, "override '" + std::string(kv) + "' is not key=value");
+  const std::string_view key = trim(kv.substr(0, eq));
+  const std::string_view text = trim(kv.substr(eq + 1));
+  if (key.empty()) fail("", origin, "override '" + std::string(kv) + "' has an empty key");
+  const key_spec* spec = schema_.find(key);
+  if (!spec) unknown_key(key, origin);
+  if (text.find_first_of("\r\n") != std::string_view::npos)
+    fail(key, origin, "value of " + quote(key) + from(origin) + " spans several lines");
+  toml::table t;
+  bool parsed = false;
+  std::string parse_msg;
+  try {
+    t = toml::parse("v = " + std::string(text));
+    parsed = t.size() == 1 && t.contains("v");
+  } catch (const toml::parse_error& e) {
+    parse_msg = std::string(e.description());
+  }
+  if (!parsed) {
+    // Friendly path for strings: --set case.name=slate means "slate".
+    if (spec->type == value_type::string) {
+      set(key, std::string(text), origin);
+      return;
+    }
+    fail(key, origin,
+         "value of " + quote(key) + from(origin) + " is not a TOML value (expected " +
+             std::string(type_name(spec->type)) + ")" + (parse_msg.empty() ? "" : ": " + parse_msg));
+  }
+  set(key, convert(*t.get("v"), *spec, origin), origin);
+}
+
+const config::entry& config::at(std::string_view key) const {
+  const auto it = values_.find(key);
+  if (it == values_.end()) fail(key, "program", "get(): undeclared key " + quote(key));
+  return it->second;
+}
+
+const value& config::raw(std::string_view key) const { return at(key).v; }
+const std::string& config::origin(std::string_view key) const { return at(key).origin; }
+
+template <class T>
+T config::get(std::string_view key) const {
+  const value& v = at(key).v;
+  auto mismatch = [&](std::string_view asked) -> T {
+    fail(key, "program",
+         "get<" + std::string(asked) + ">(" + quote(key) + "): the key is declared as " +
+             std::string(type_name(type_of(v))));
+  };
+  if constexpr (std::is_same_v<T, int>) {
+    const auto* i = std::get_if<std::int64_t>(&v);
+    if (!i) return mismatch("int");
+    if (*i < std::numeric_limits<int>::min() || *i > std::numeric_limits<int>::max())
+      fail(key, origin(key), "key " + quote(key) + " = " + std::to_string(*i) + " does not fit in int");
+    return static_cast<int>(*i);
+  } else {
+    const auto* p = std::get_if<T>(&v);
+    if (!p) {
+      if constexpr (std::is_same_v<T, double>) return mismatch("double");
+      else if constexpr (std::is_same_v<T, std::int64_t>) return mismatch("int64");
+      else if constexpr (std::is_same_v<T, bool>) return mismatch("bool");
+      else if constexpr (std::is_same_v<T, std::string>) return mismatch("string");
+      else return mismatch("vector<double>");
+    }
+    return *p;
+  }
+}
+
+template double config::get<double>(std::string_view) const;
+template std::int64_t config::get<std::int64_t>(std::string_view) const;
+template int config::get<int>(std::string_view) const;
+template bool config::get<bool>(std::string_view) const;
+template std::string config::get<std::string>(std::string_view) const;
+template std::vector<double> config::get<std::vector<double>>(std::string_view) const;
+
+std::string config::to_toml() const {
+  // Group keys by their table, tables in order of first declaration; top-level keys first
+  // (TOML puts them before any [table] header).
+  std::vector<std::string> tables;
+  std::map<std::string, std::vector<const key_spec*>> by_table;
+  for (const auto& k : schema_.keys()) {
+    const auto dot = k.key.rfind('.');
+    const std::string table = dot == std::string::npos ? "" : k.key.substr(0, dot);
+    if (!by_table.count(table)) tables.push_back(table);
+    by_table[table].push_back(&k);
+  }
+  std::stable_partition(tables.begin(), tables.end(), [](const std::string& t) { return t.empty(); });
+  std::ostringstream os;
+  os << "# rptdem resolved configuration: every key, its value and where it came from.\n"
+        "# Re-run with --config this file to reproduce the run.\n";
+  for (const auto& table : tables) {
+    if (!table.empty()) os << "\n[" << table << "]\n";
+    for (const key_spec* k : by_table[table]) {
+      const entry& e = values_.at(k->key);
+      const std::string leaf = table.empty() ? k->key : k->key.substr(table.size() + 1);
+      os << leaf << " = " << to_toml_literal(e.v) << "  #";
+      if (!k->unit.empty()) os << " [" << k->unit << "]";
+      if (!k->description.empty()) os << " " << one_line(k->description);
+      os << " (" << one_line(e.origin) << ")\n";
+    }
+  }
+  return os.str();
+}
+
+}  // namespace rptdem::io
