@@ -1,0 +1,72 @@
+# The creep-signature checker shared by the paper's cases (physics.md 7.2); see
+# docs/creep_signature.md.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(rptdem_creep_signature_lib STATIC
+  creep_signature/history.cpp
+  creep_signature/smoothing.cpp
+  creep_signature/analysis.cpp
+  creep_signature/requirements.cpp
+  creep_signature/report.cpp)
+target_include_directories(rptdem_creep_signature_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(rptdem_creep_signature_lib PUBLIC cxx_std_20)
+# rptdem::rptdem for core/parameter_error.hpp (option validation, as every law's validate()).
+target_link_libraries(rptdem_creep_signature_lib
+  PUBLIC rptdem::rptdem nlohmann_json::nlohmann_json
+  PRIVATE rptdem_project_options)
+
+add_executable(rptdem_creep_signature creep_signature_main.cpp)
+target_link_libraries(rptdem_creep_signature PRIVATE rptdem_creep_signature_lib CLI11::CLI11
+                      rptdem_project_options)
+
+if(RPTDEM_BUILD_TESTS)
+  # The CLI on a synthetic multistage history: exact exit codes (0 met, 1 not met, 2 bad input).
+  add_executable(rptdem_creep_signature_synth synth_history_main.cpp)
+  target_link_libraries(rptdem_creep_signature_synth PRIVATE rptdem_creep_signature_lib
+                        rptdem_project_options)
+  set(_csv ${CMAKE_CURRENT_BINARY_DIR}/synthetic_history.csv)
+  set(_noisy ${CMAKE_CURRENT_BINARY_DIR}/synthetic_history_noisy.csv)
+  add_test(NAME creep_signature_fixture
+           COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:rptdem_creep_signature_synth>|${_csv}
+                   -DEXPECT=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit.cmake)
+  add_test(NAME creep_signature_fixture_noisy
+           COMMAND ${CMAKE_COMMAND}
+                   -DCMD=$<TARGET_FILE:rptdem_creep_signature_synth>|${_noisy}|1e-7
+                   -DEXPECT=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit.cmake)
+  set_tests_properties(creep_signature_fixture creep_signature_fixture_noisy
+                       PROPERTIES FIXTURES_SETUP creep_signature_csv)
+
+  # rptdem_cli_test(name expected_exit_code args...): the CLI on one of the CSVs above.
+  function(rptdem_cli_test name rc)
+    string(REPLACE ";" "|" _args "${ARGN}")
+    set(_json OFF)
+    if(rc LESS 2)
+      set(_json ON)  # a verdict is printed: check it is JSON and agrees with the exit code
+    endif()
+    add_test(NAME creep_signature_cli_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:rptdem_creep_signature>|${_args}"
+                     -DEXPECT=${rc} -DJSON=${_json}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit.cmake)
+    set_tests_properties(creep_signature_cli_${name} PROPERTIES
+                         FIXTURES_REQUIRED creep_signature_csv)
+  endfunction()
+  set(_base --time time_s --strain strain --stage stage --failure-column failed
+            --cracks cracks --stress stress_MPa --quiet)
+  set(_good --require primary:0-3 --require secondary:all --require tertiary:4
+            --require failure:4 --require no-failure:0-3 --require no-tertiary:0-3
+            --require crack-burst:4 --require damage-correlation:4
+            --require stress-dependence --require creep-strain-increasing)
+  rptdem_cli_test(met 0 ${_csv} ${_base} ${_good})
+  rptdem_cli_test(met_noisy 0 ${_noisy} ${_base} ${_good})
+  rptdem_cli_test(no_requirement 0 ${_csv} ${_base})
+  rptdem_cli_test(unmet_tertiary 1 ${_csv} ${_base} --require tertiary:0)
+  rptdem_cli_test(unmet_failure_early 1 ${_csv} ${_base} --require no-failure:all)
+  rptdem_cli_test(unmet_missing_stage 1 ${_csv} ${_base} --require primary:0-7)
+  rptdem_cli_test(unmet_one_of_many 1 ${_csv} ${_base} ${_good} --require tertiary:3)
+  rptdem_cli_test(missing_column 2 ${_csv} --time time_s --strain axial_strain --quiet)
+  rptdem_cli_test(missing_file 2 ${_csv}.absent --time time_s --strain strain --quiet)
+  rptdem_cli_test(bad_requirement 2 ${_csv} ${_base} --require primery:0)
+  rptdem_cli_test(bad_option 2 ${_csv} ${_base} --window-fraction -1)
+  rptdem_cli_test(no_arguments 2)
+endif()

@@ -1,0 +1,518 @@
+// creep_signature/analysis.cpp: see analysis.hpp. Criteria: physics.md 7.2; failure:
+// physics.md 5.6 item 4 and 5.4 (servo).
+#include "creep_signature/analysis.hpp"
+
+#include "creep_signature/smoothing.hpp"
+
+#include <rptdem/core/parameter_error.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <sstream>
+
+namespace rptdem::tools {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return nan;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2 == 1) return *mid;
+  const double hi = *mid;
+  return 0.5 * (hi + *std::max_element(v.begin(), mid));
+}
+
+// Check points t_a, t_a + h, ..., t_b (the last one exactly t_b): the smoothed rate has no
+// information on scales finer than the window, so trends are judged at that resolution.
+std::vector<double> check_points(double ta, double tb, double h) {
+  std::vector<double> t;
+  if (!(tb > ta)) return {ta};
+  const auto n = static_cast<std::size_t>(std::ceil((tb - ta) / h - 1e-9));
+  for (std::size_t j = 0; j < n; ++j) t.push_back(ta + static_cast<double>(j) * h);
+  t.push_back(tb);
+  return t;
+}
+
+// Decreasing (sign = -1) or increasing (sign = +1) within a tolerance band: every point must
+// lie beyond the running extreme of the points before it, less tol * (largest |rate|), so
+// noise below the band passes and cannot accumulate into a reversed trend.
+bool monotone(const std::vector<double>& r, double sign, double tol) {
+  if (r.size() < 2) return false;
+  double scale = 0.0;
+  for (double x : r) scale = std::max(scale, std::abs(x));
+  if (!(scale > 0.0) || !std::isfinite(scale)) return false;
+  double extreme = sign * r.front();
+  for (std::size_t j = 1; j < r.size(); ++j) {
+    const double x = sign * r[j];
+    if (!(x > extreme - tol * scale)) return false;
+    extreme = std::max(extreme, x);
+  }
+  return sign * (r.back() - r.front()) > 0.0;
+}
+
+struct series {
+  std::vector<double> t, y;
+};
+
+// Rows with t <= t_cut (all if t_cut is NaN) and finite y.
+series cut(const std::vector<double>& t, const std::vector<double>& y, double t_cut) {
+  series s;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!std::isnan(t_cut) && t[i] > t_cut) break;
+    if (std::isfinite(y[i])) {
+      s.t.push_back(t[i]);
+      s.y.push_back(y[i]);
+    }
+  }
+  return s;
+}
+
+// Failure criteria that need no rate: the flag column, non-finite strain, the failure
+// strain, the servo criterion. The earliest one wins.
+failure_result direct_failure(const stage_rows& s, const analysis_options& opt) {
+  failure_result f;
+  auto take = [&](double t, failure_cause c) {
+    if (!f.failed || t < f.time) {
+      f.failed = true;
+      f.time = t;
+      f.cause = c;
+    }
+  };
+  const std::size_t n = s.time.size();
+  for (std::size_t i = 0; i < s.failure_flag.size(); ++i)
+    if (std::isfinite(s.failure_flag[i]) && s.failure_flag[i] != 0.0) {
+      take(s.time[i], failure_cause::flag);
+      break;
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::isinf(s.strain[i])) {
+      take(s.time[i], failure_cause::non_finite_strain);
+      break;
+    }
+  if (std::isfinite(opt.failure_strain))
+    for (std::size_t i = 0; i < n; ++i)
+      if (s.strain[i] >= opt.failure_strain) {
+        take(s.time[i], failure_cause::failure_strain);
+        break;
+      }
+  if (!s.stress.empty() && !s.stress_target.empty() && n >= 2) {
+    const double span = s.time.back() - s.time.front();
+    const double t_ramp = s.time.front() + opt.ramp_fraction * span;
+    double below = 0.0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      if (s.time[i] < t_ramp) continue;
+      const double sig = s.stress[i], target = s.stress_target[i];
+      if (std::isfinite(sig) && std::isfinite(target) && sig < opt.servo_ratio * target) {
+        below += s.time[i + 1] - s.time[i];
+        if (below > opt.servo_time_fraction * span) {
+          take(s.time[i + 1], failure_cause::servo);
+          break;
+        }
+      }
+    }
+  }
+  return f;
+}
+
+// Everything that depends on the smoothed rate of the (possibly cut) strain series.
+struct rate_view {
+  double t0 = 0, t1 = 0, span = 0, h = 0;
+  std::vector<double> grid_t, grid_r;
+  std::optional<smoothed_history> strain;
+  double rate_min = nan, t_rate_min = nan;
+  std::size_t g_min = 0;  // grid index of the minimum
+};
+
+rate_view make_view(const series& s, const analysis_options& opt) {
+  rate_view v;
+  v.t0 = s.t.front();
+  v.t1 = s.t.back();
+  v.span = v.t1 - v.t0;
+  v.h = 0.5 * opt.window_fraction * v.span;
+  v.strain.emplace(s.t, s.y, v.h);
+  const std::size_t m = opt.grid_intervals;
+  v.grid_t.resize(m + 1);
+  v.grid_r.resize(m + 1);
+  for (std::size_t g = 0; g <= m; ++g) {
+    const double t = g == m ? v.t1 : v.t0 + v.span * static_cast<double>(g) /
+                                                static_cast<double>(m);
+    v.grid_t[g] = t;
+    v.grid_r[g] = v.strain->rate(t);
+  }
+  const auto it = std::min_element(v.grid_r.begin(), v.grid_r.end());
+  v.g_min = static_cast<std::size_t>(it - v.grid_r.begin());
+  v.rate_min = *it;
+  v.t_rate_min = v.grid_t[v.g_min];
+  return v;
+}
+
+// physics.md 5.6 4(i): rate above divergence_factor * minimum, after the minimum, and still
+// accelerating. Returns the first such grid time, or NaN.
+double divergence_time(const rate_view& v, const analysis_options& opt) {
+  if (!(v.rate_min > 0.0)) return nan;
+  for (std::size_t g = v.g_min; g < v.grid_t.size(); ++g) {
+    const double t = v.grid_t[g];
+    if (v.grid_r[g] >= opt.divergence_factor * v.rate_min &&
+        v.grid_r[g] > v.strain->rate(t - v.h))
+      return t;
+  }
+  return nan;
+}
+
+primary_result primary(const rate_view& v, const analysis_options& opt) {
+  primary_result p;
+  p.evaluated = true;
+  const double te = v.t0 + opt.primary_early * v.span, tm = v.t0 + opt.primary_mid * v.span;
+  p.rate_early = v.strain->rate(te);
+  p.rate_mid = v.strain->rate(tm);
+  if (p.rate_mid > 0.0) {
+    p.ratio = p.rate_early / p.rate_mid;
+  } else if (p.rate_early > 0.0) {
+    p.ratio_infinite = true;
+  }
+  std::vector<double> r;
+  for (double t : check_points(te, tm, v.h)) r.push_back(v.strain->rate(t));
+  p.monotone = monotone(r, -1.0, opt.monotone_tolerance);
+  p.pass = p.monotone && (p.ratio_infinite || p.ratio >= opt.primary_ratio_min);
+  return p;
+}
+
+secondary_result secondary(const rate_view& v, const analysis_options& opt) {
+  secondary_result s;
+  s.evaluated = true;
+  const auto& t = v.grid_t;
+  const auto& r = v.grid_r;
+  const double lo = 1.0 - opt.secondary_band, hi = 1.0 + opt.secondary_band;
+  double best = 0.0;
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    if (!(r[i] > 0.0)) continue;
+    double rmin = r[i], rmax = r[i], integral = 0.0;
+    for (std::size_t j = i + 1; j < t.size(); ++j) {
+      rmin = std::min(rmin, r[j]);
+      rmax = std::max(rmax, r[j]);
+      // max/min only grows with j: once outside hi/lo no longer interval can qualify.
+      if (!(rmin > 0.0) || rmax * lo > rmin * hi) break;
+      integral += 0.5 * (t[j] - t[j - 1]) * (r[j] + r[j - 1]);
+      const double len = t[j] - t[i];
+      const double mean = integral / len;
+      if (len > best && rmax <= hi * mean && rmin >= lo * mean) {
+        best = len;
+        s.t_begin = t[i];
+        s.t_end = t[j];
+        s.mean_rate = mean;
+      }
+    }
+  }
+  s.length_fraction = best / v.span;
+  s.pass = s.length_fraction >= opt.secondary_length_min * (1.0 - 1e-9);
+  return s;
+}
+
+tertiary_result tertiary(const rate_view& v, const analysis_options& opt) {
+  tertiary_result r;
+  r.evaluated = true;
+  r.rate_end = v.grid_r.back();
+  if (v.rate_min > 0.0) r.rise_ratio = r.rate_end / v.rate_min;
+  std::vector<double> rates;
+  for (double t : check_points(v.t1 - opt.tertiary_tail * v.span, v.t1, v.h))
+    rates.push_back(v.strain->rate(t));
+  r.accelerating = monotone(rates, +1.0, opt.monotone_tolerance);
+  r.pass = r.accelerating && r.rise_ratio >= opt.tertiary_rise_min;
+  return r;
+}
+
+crack_result cracks(const stage_rows& rows, const rate_view& v, const secondary_result& sec,
+                    const analysis_options& opt, std::vector<std::string>& notes) {
+  crack_result c;
+  const series s = cut(rows.time, rows.cracks, v.t1);
+  if (s.t.size() < opt.min_rows || !(s.t.back() > s.t.front())) {
+    notes.push_back("crack column: fewer than " + std::to_string(opt.min_rows) +
+                    " finite rows in the stage; crack criteria not evaluated");
+    return c;
+  }
+  c.evaluated = true;
+  const smoothed_history n(s.t, s.y, v.h);
+  std::vector<double> nr(v.grid_t.size());
+  for (std::size_t g = 0; g < nr.size(); ++g) nr[g] = n.rate(v.grid_t[g]);
+  c.rank_correlation = rank_correlation(v.grid_r, nr);
+  c.correlated = c.rank_correlation >= opt.rank_correlation_min;
+  if (sec.length_fraction > 0.0) {  // the mean crack rate over the strain's secondary interval
+    c.secondary_rate = (n.value(sec.t_end) - n.value(sec.t_begin)) / (sec.t_end - sec.t_begin);
+  } else {
+    c.secondary_rate = n.rate(v.t_rate_min);
+    notes.push_back("no secondary interval: crack burst measured against dN/dt at the "
+                    "time of the minimum strain rate");
+  }
+  c.peak_rate = -std::numeric_limits<double>::infinity();
+  for (std::size_t g = 0; g < nr.size(); ++g)
+    if (v.grid_t[g] >= v.t1 - opt.tertiary_tail * v.span) c.peak_rate = std::max(c.peak_rate, nr[g]);
+  if (c.secondary_rate > 0.0) {
+    c.burst_ratio = c.peak_rate / c.secondary_rate;
+    c.burst = c.burst_ratio >= opt.burst_factor;
+  } else if (c.peak_rate > 0.0) {
+    c.burst = true;
+    notes.push_back("crack rate is zero in the secondary reference and positive near the "
+                    "end: counted as a burst (ratio infinite)");
+  }
+  return c;
+}
+
+}  // namespace
+
+const char* to_string(failure_cause c) {
+  switch (c) {
+    case failure_cause::none: return "none";
+    case failure_cause::flag: return "flag";
+    case failure_cause::servo: return "servo";
+    case failure_cause::failure_strain: return "failure_strain";
+    case failure_cause::non_finite_strain: return "non_finite_strain";
+    case failure_cause::divergence: return "strain_divergence";
+  }
+  return "unknown";
+}
+
+void analysis_options::validate() const {
+  using namespace rptdem::check;
+  in_range("window_fraction", window_fraction, "-", 1e-6, 0.5);
+  in_range("primary_early", primary_early, "-", 0.0, 1.0);
+  in_range("primary_mid", primary_mid, "-", 0.0, 1.0);
+  if (!(primary_mid > primary_early))
+    throw parameter_error("primary_mid", primary_mid, "-", "must be > primary_early");
+  positive("primary_ratio_min", primary_ratio_min, "-");
+  in_range("secondary_length_min", secondary_length_min, "-", 0.0, 1.0);
+  in_range("secondary_band", secondary_band, "-", 1e-6, 0.999);
+  positive("tertiary_rise_min", tertiary_rise_min, "-");
+  in_range("tertiary_tail", tertiary_tail, "-", 1e-6, 1.0);
+  in_range("monotone_tolerance", monotone_tolerance, "-", 0.0, 1.0);
+  positive("divergence_factor", divergence_factor, "-");
+  if (std::isnan(failure_strain))
+    throw parameter_error("failure_strain", failure_strain, "-", "must not be NaN");
+  in_range("servo_ratio", servo_ratio, "-", 0.0, 1.0);
+  in_range("servo_time_fraction", servo_time_fraction, "-", 0.0, 1.0);
+  in_range("ramp_fraction", ramp_fraction, "-", 0.0, 0.5);
+  positive("burst_factor", burst_factor, "-");
+  in_range("rank_correlation_min", rank_correlation_min, "-", -1.0, 1.0);
+  in_range("stress_r2_min", stress_r2_min, "-", 0.0, 1.0);
+  if (stress_stages_min < 2)
+    throw parameter_error("stress_stages_min", static_cast<double>(stress_stages_min), "-",
+                          "must be >= 2");
+  if (min_rows < 3)
+    throw parameter_error("min_rows", static_cast<double>(min_rows), "-", "must be >= 3");
+  if (grid_intervals < 20)
+    throw parameter_error("grid_intervals", static_cast<double>(grid_intervals), "-",
+                          "must be >= 20");
+}
+
+double rank_correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size() || a.size() < 3) return nan;
+  auto ranks = [](const std::vector<double>& x) {
+    std::vector<std::size_t> idx(x.size());
+    std::iota(idx.begin(), idx.end(), std::size_t{0});
+    std::sort(idx.begin(), idx.end(), [&](std::size_t i, std::size_t j) { return x[i] < x[j]; });
+    std::vector<double> r(x.size());
+    for (std::size_t i = 0; i < idx.size();) {
+      std::size_t j = i;
+      while (j + 1 < idx.size() && x[idx[j + 1]] == x[idx[i]]) ++j;
+      const double avg = 0.5 * static_cast<double>(i + j) + 1.0;  // ties share the mean rank
+      for (std::size_t k = i; k <= j; ++k) r[idx[k]] = avg;
+      i = j + 1;
+    }
+    return r;
+  };
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!std::isfinite(a[i]) || !std::isfinite(b[i])) return nan;
+  const auto ra = ranks(a), rb = ranks(b);
+  const double n = static_cast<double>(a.size());
+  const double mean = 0.5 * (n + 1.0);
+  double sab = 0.0, saa = 0.0, sbb = 0.0;
+  for (std::size_t i = 0; i < ra.size(); ++i) {
+    sab += (ra[i] - mean) * (rb[i] - mean);
+    saa += (ra[i] - mean) * (ra[i] - mean);
+    sbb += (rb[i] - mean) * (rb[i] - mean);
+  }
+  if (!(saa > 0.0) || !(sbb > 0.0)) return nan;
+  return sab / std::sqrt(saa * sbb);
+}
+
+stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
+  stage_result r;
+  r.id = in.id;
+  r.rows = in.time.size();
+
+  // Sort by time; optional columns follow their rows.
+  std::vector<std::size_t> order(in.time.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return in.time[a] < in.time[b]; });
+  auto permute = [&](const std::vector<double>& x) {
+    std::vector<double> y;
+    if (x.empty()) return y;
+    y.reserve(x.size());
+    for (std::size_t i : order) y.push_back(x[i]);
+    return y;
+  };
+  stage_rows s{in.id, permute(in.time), permute(in.strain), permute(in.failure_flag),
+               permute(in.cracks), permute(in.stress), permute(in.stress_target)};
+  if (s.time.empty()) {
+    r.notes.push_back("no rows");
+    return r;
+  }
+  r.t_begin = s.time.front();
+  r.t_end = s.time.back();
+
+  r.failure = direct_failure(s, opt);
+  series strain = cut(s.time, s.strain, r.failure.failed ? r.failure.time : nan);
+  auto usable = [&](const series& x) {
+    return x.t.size() >= opt.min_rows && x.t.back() > x.t.front();
+  };
+  if (!usable(strain)) {
+    r.notes.push_back("fewer than " + std::to_string(opt.min_rows) +
+                      " usable rows (or no time span) before failure/stage end: rate "
+                      "criteria not evaluated");
+    if (r.failure.failed) r.failure.time_to_failure = r.failure.time - r.t_begin;
+    return r;
+  }
+  rate_view v = make_view(strain, opt);
+  if (!r.failure.failed && s.failure_flag.empty()) {
+    const double td = divergence_time(v, opt);
+    if (!std::isnan(td)) {
+      r.failure.failed = true;
+      r.failure.cause = failure_cause::divergence;
+      r.failure.time = td;
+      strain = cut(s.time, s.strain, td);
+      if (!usable(strain)) {
+        r.notes.push_back("strain diverges before " + std::to_string(opt.min_rows) +
+                          " rows: rate criteria not evaluated");
+        r.failure.time_to_failure = td - r.t_begin;
+        return r;
+      }
+      v = make_view(strain, opt);  // the window scales with the time to failure
+    }
+  }
+  if (r.failure.failed) {
+    r.failure.time_to_failure = r.failure.time - r.t_begin;
+    if (r.failure.time <= r.t_begin) r.notes.push_back("failed at the stage's first row");
+  }
+
+  r.analysed = true;
+  r.t_begin = v.t0;
+  r.t_end = v.t1;
+  r.duration = v.span;
+  r.window = 2.0 * v.h;
+  r.rate_min = v.rate_min;
+  r.t_rate_min = v.t_rate_min;
+  if (!(v.rate_min > 0.0))
+    r.notes.push_back("minimum smoothed rate " + fmt(v.rate_min) +
+                      " is not positive: rise ratio and ln(rate_min) undefined");
+  {
+    std::vector<double> dt;
+    for (std::size_t i = 1; i < strain.t.size(); ++i) dt.push_back(strain.t[i] - strain.t[i - 1]);
+    const double med = median(dt);
+    if (med > r.window)
+      r.notes.push_back("sparse sampling: median row spacing " + fmt(med) +
+                        " exceeds the smoothing window " + fmt(r.window));
+  }
+  r.creep_strain = v.strain->value(v.t1) - v.strain->value(v.t0 + opt.ramp_fraction * v.span);
+  if (!s.stress.empty()) {
+    std::vector<double> hold, all;
+    for (std::size_t i = 0; i < s.time.size() && s.time[i] <= v.t1; ++i) {
+      if (!std::isfinite(s.stress[i])) continue;
+      all.push_back(s.stress[i]);
+      if (s.time[i] >= v.t0 + opt.ramp_fraction * v.span) hold.push_back(s.stress[i]);
+    }
+    r.stress = median(hold.empty() ? all : hold);
+  }
+  r.primary = primary(v, opt);
+  r.secondary = secondary(v, opt);
+  r.tertiary = tertiary(v, opt);
+  if (!s.cracks.empty()) r.cracks = cracks(s, v, r.secondary, opt, r.notes);
+  return r;
+}
+
+analysis_result analyse(const history& h, const analysis_options& opt) {
+  opt.validate();
+  analysis_result out;
+  out.rows_read = h.rows_read;
+  out.rows_dropped = h.rows_dropped;
+  out.malformed_rows = h.malformed_rows;
+
+  std::map<long, stage_rows> by_stage;
+  for (std::size_t i = 0; i < h.time.size(); ++i) {
+    auto& s = by_stage[h.stage[i]];
+    s.id = h.stage[i];
+    s.time.push_back(h.time[i]);
+    s.strain.push_back(h.strain[i]);
+    if (!h.failure_flag.empty()) s.failure_flag.push_back(h.failure_flag[i]);
+    if (!h.cracks.empty()) s.cracks.push_back(h.cracks[i]);
+    if (!h.stress.empty()) s.stress.push_back(h.stress[i]);
+    if (!h.stress_target.empty()) s.stress_target.push_back(h.stress_target[i]);
+  }
+  for (const auto& [id, rows] : by_stage) out.stages.push_back(analyse_stage(rows, opt));
+
+  auto& sd = out.stress;
+  if (h.stress.empty()) return out;
+  sd.evaluated = true;
+  std::vector<double> x, y;
+  for (const auto& s : out.stages) {
+    if (!s.analysed || !std::isfinite(s.stress)) {
+      sd.notes.push_back("stage " + std::to_string(s.id) + " left out: not analysed or no stress");
+      continue;
+    }
+    if (!(s.rate_min > 0.0)) {
+      sd.notes.push_back("stage " + std::to_string(s.id) + " left out: rate_min <= 0");
+      continue;
+    }
+    x.push_back(s.stress);
+    y.push_back(std::log(s.rate_min));
+    sd.stage_ids.push_back(s.id);
+  }
+  sd.stages_used = x.size();
+  if (x.size() >= 2) {
+    const double n = static_cast<double>(x.size());
+    const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n;
+    const double my = std::accumulate(y.begin(), y.end(), 0.0) / n;
+    double sxx = 0.0, sxy = 0.0, syy = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      sxx += (x[i] - mx) * (x[i] - mx);
+      sxy += (x[i] - mx) * (y[i] - my);
+      syy += (y[i] - my) * (y[i] - my);
+    }
+    if (sxx > 0.0) {
+      sd.slope = sxy / sxx;
+      sd.intercept = my - sd.slope * mx;
+      // R^2 of a least-squares line = squared Pearson correlation (undefined for constant y).
+      sd.r2 = syy > 0.0 ? (sxy * sxy) / (sxx * syy) : nan;
+    } else {
+      sd.notes.push_back("all stages have the same stress: no fit");
+    }
+  }
+  sd.pass = sd.stages_used >= opt.stress_stages_min && sd.slope > 0.0 &&
+            sd.r2 >= opt.stress_r2_min;
+
+  // A failed stage's creep strain is cut short at failure: it is not comparable.
+  std::vector<std::pair<double, double>> sc;  // (stress, creep strain)
+  for (const auto& s : out.stages)
+    if (s.analysed && !s.failure.failed && std::isfinite(s.stress) &&
+        std::isfinite(s.creep_strain))
+      sc.emplace_back(s.stress, s.creep_strain);
+  std::sort(sc.begin(), sc.end());
+  sd.creep_strain_increasing = sc.size() >= 2;
+  for (std::size_t i = 1; i < sc.size(); ++i)
+    if (!(sc[i].first > sc[i - 1].first && sc[i].second > sc[i - 1].second))
+      sd.creep_strain_increasing = false;
+  return out;
+}
+
+}  // namespace rptdem::tools

@@ -1,0 +1,148 @@
+// creep_signature/analysis.hpp: per-stage creep signatures of physics.md 7.2 (primary,
+// secondary, tertiary, failure, crack burst, damage-strain correlation) and the stress
+// dependence across stages, from a history (history.hpp). Failure criteria follow
+// physics.md 5.6 item 4 and the servo criterion of 5.4.
+//
+// Every stage is analysed on its own clock: T_k is the stage's data span (first row to last
+// row, or to failure), the smoothing window is window_fraction * T_k, and all criteria are
+// evaluated on the smoothed rate (smoothing.hpp). Times are in the unit of the time column;
+// rates in 1/(that unit); strain is dimensionless.
+#pragma once
+
+#include "creep_signature/history.hpp"
+
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace rptdem::tools {
+
+/// Thresholds (physics.md 7.2 [PROPOSED] values as defaults) and numerical choices.
+struct analysis_options {
+  double window_fraction = 0.02;       ///< [-] moving-average window / T_k (full width)
+  double primary_early = 0.05;         ///< [-] early time of the primary ratio / T_k
+  double primary_mid = 0.5;            ///< [-] late time of the primary ratio / T_k
+  double primary_ratio_min = 3.0;      ///< [-] rate(early) / rate(mid) at least this
+  double secondary_length_min = 0.2;   ///< [-] secondary interval / T_k (or / t_f) at least
+  double secondary_band = 0.3;         ///< [-] rate within +-band of its interval mean
+  double tertiary_rise_min = 10.0;     ///< [-] rate at failure / stage minimum at least
+  double tertiary_tail = 0.1;          ///< [-] accelerating over this last part of t_f
+  double monotone_tolerance = 0.05;    ///< [-] allowed counter-trend, fraction of the rate scale
+  double divergence_factor = 100.0;    ///< [-] physics.md 5.6 4(i): rate > this * minimum
+  double failure_strain = std::numeric_limits<double>::infinity();  ///< [-] 5.6 4(iii)
+  double servo_ratio = 0.9;            ///< [-] 5.4: stress below this * target...
+  double servo_time_fraction = 0.01;   ///< [-] ...for longer than this * T_k is failure
+  double ramp_fraction = 0.02;         ///< [-] loading ramp / T_k, excluded from creep strain
+  double burst_factor = 10.0;          ///< [-] crack rate near failure / secondary value
+  double rank_correlation_min = 0.7;   ///< [-] Spearman(rate, crack rate) at least
+  double stress_r2_min = 0.9;          ///< [-] R^2 of ln(rate_min) vs stress at least
+  std::size_t stress_stages_min = 3;   ///< stages needed for the stress fit
+  std::size_t min_rows = 5;            ///< fewer rows: the stage is reported, not analysed
+  std::size_t grid_intervals = 200;    ///< analysis grid per stage (window = 4 intervals)
+
+  /// Throws rptdem::parameter_error naming the option, its value and unit.
+  void validate() const;
+};
+
+enum class failure_cause { none, flag, servo, failure_strain, non_finite_strain, divergence };
+const char* to_string(failure_cause c);
+
+struct primary_result {
+  bool evaluated = false;
+  bool pass = false;
+  double rate_early = std::numeric_limits<double>::quiet_NaN();  ///< at primary_early * T_k
+  double rate_mid = std::numeric_limits<double>::quiet_NaN();    ///< at primary_mid * T_k
+  double ratio = std::numeric_limits<double>::quiet_NaN();  ///< NaN when rate_mid <= 0
+  bool ratio_infinite = false;  ///< rate_mid <= 0 < rate_early: creep stopped
+  bool monotone = false;        ///< decreasing over [early, mid] T_k
+};
+
+struct secondary_result {
+  bool evaluated = false;
+  bool pass = false;
+  double t_begin = std::numeric_limits<double>::quiet_NaN();  ///< longest band interval
+  double t_end = std::numeric_limits<double>::quiet_NaN();
+  double length_fraction = 0.0;  ///< its length / T_k (or / t_f)
+  double mean_rate = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct tertiary_result {
+  bool evaluated = false;
+  bool pass = false;
+  double rate_end = std::numeric_limits<double>::quiet_NaN();  ///< at failure (or stage end)
+  double rise_ratio = std::numeric_limits<double>::quiet_NaN();  ///< rate_end / rate_min
+  bool accelerating = false;  ///< rate increasing over the last tertiary_tail of t_f
+};
+
+struct failure_result {
+  bool failed = false;
+  failure_cause cause = failure_cause::none;
+  double time = std::numeric_limits<double>::quiet_NaN();             ///< absolute
+  double time_to_failure = std::numeric_limits<double>::quiet_NaN();  ///< from stage start
+};
+
+struct crack_result {
+  bool evaluated = false;
+  double rank_correlation = std::numeric_limits<double>::quiet_NaN();  ///< Spearman
+  bool correlated = false;
+  double secondary_rate = std::numeric_limits<double>::quiet_NaN();  ///< reference dN/dt
+  double peak_rate = std::numeric_limits<double>::quiet_NaN();  ///< max dN/dt, last tail
+  double burst_ratio = std::numeric_limits<double>::quiet_NaN();  ///< NaN if reference is 0
+  bool burst = false;
+};
+
+struct stage_result {
+  long id = 0;
+  std::size_t rows = 0;
+  bool analysed = false;  ///< false: too few rows or no time span (see notes)
+  double t_begin = std::numeric_limits<double>::quiet_NaN();
+  double t_end = std::numeric_limits<double>::quiet_NaN();  ///< last row used (failure cut)
+  double duration = std::numeric_limits<double>::quiet_NaN();  ///< T_k (or t_f) used
+  double window = std::numeric_limits<double>::quiet_NaN();    ///< full width used
+  double rate_min = std::numeric_limits<double>::quiet_NaN();
+  double t_rate_min = std::numeric_limits<double>::quiet_NaN();
+  double creep_strain = std::numeric_limits<double>::quiet_NaN();  ///< after the ramp
+  double stress = std::numeric_limits<double>::quiet_NaN();  ///< median over the stage
+  primary_result primary;
+  secondary_result secondary;
+  tertiary_result tertiary;
+  failure_result failure;
+  crack_result cracks;
+  std::vector<std::string> notes;
+};
+
+struct stress_dependence_result {
+  bool evaluated = false;  ///< a stress column was given
+  std::size_t stages_used = 0;
+  std::vector<long> stage_ids;  ///< the stages in the fit
+  double slope = std::numeric_limits<double>::quiet_NaN();  ///< d ln(rate_min) / d stress
+  double intercept = std::numeric_limits<double>::quiet_NaN();
+  double r2 = std::numeric_limits<double>::quiet_NaN();
+  bool pass = false;  ///< >= stress_stages_min stages, slope > 0, R^2 >= stress_r2_min
+  bool creep_strain_increasing = false;  ///< strictly increasing with stress (unfailed stages)
+  std::vector<std::string> notes;
+};
+
+struct analysis_result {
+  std::vector<stage_result> stages;  ///< sorted by stage id
+  stress_dependence_result stress;
+  std::size_t rows_read = 0, rows_dropped = 0, malformed_rows = 0;
+};
+
+/// Analyses one stage given its rows (any order; sorted here). Empty optional vectors mean
+/// the column was not given. Exposed for tests; analyse() calls it per stage.
+struct stage_rows {
+  long id = 0;
+  std::vector<double> time, strain, failure_flag, cracks, stress, stress_target;
+};
+stage_result analyse_stage(const stage_rows& rows, const analysis_options& opt);
+
+/// Splits the history by stage, analyses each stage, then the stress dependence.
+analysis_result analyse(const history& h, const analysis_options& opt);
+
+/// Spearman rank correlation (average ranks for ties); NaN if either series is constant or
+/// the sizes differ or are < 3.
+double rank_correlation(const std::vector<double>& a, const std::vector<double>& b);
+
+}  // namespace rptdem::tools

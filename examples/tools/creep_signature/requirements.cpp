@@ -1,0 +1,172 @@
+// creep_signature/requirements.cpp: see requirements.hpp.
+#include "creep_signature/requirements.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+
+namespace rptdem::tools {
+namespace {
+
+struct named {
+  const char* name;
+  signature sig;
+};
+constexpr named names[] = {
+    {"primary", signature::primary},
+    {"secondary", signature::secondary},
+    {"tertiary", signature::tertiary},
+    {"failure", signature::failure},
+    {"crack-burst", signature::crack_burst},
+    {"damage-correlation", signature::damage_correlation},
+    {"stress-dependence", signature::stress_dependence},
+    {"creep-strain-increasing", signature::creep_strain_increasing},
+};
+
+[[noreturn]] void bad(const std::string& spec, const std::string& why) {
+  throw input_error("bad --require '" + spec + "': " + why);
+}
+
+bool parse_long(const std::string& s, long& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  v = std::strtol(s.c_str(), &end, 10);
+  return *end == '\0';
+}
+
+stage_selector parse_item(const std::string& spec, const std::string& item) {
+  stage_selector sel;
+  if (item == "all") return sel;
+  if (item == "first") return {stage_selector::kind::first, 0, 0};
+  if (item == "last") return {stage_selector::kind::last, 0, 0};
+  long lo = 0, hi = 0;
+  // A range "a-b": the '-' after the first character (so "-1" stays a number).
+  const auto dash = item.find('-', 1);
+  if (dash == std::string::npos) {
+    if (!parse_long(item, lo)) bad(spec, "stage '" + item + "' is not an integer");
+    hi = lo;
+  } else if (!parse_long(item.substr(0, dash), lo) || !parse_long(item.substr(dash + 1), hi)) {
+    bad(spec, "stage range '" + item + "' is not N-M");
+  }
+  if (hi < lo) bad(spec, "stage range '" + item + "' is empty");
+  if (hi - lo > 100000) bad(spec, "stage range '" + item + "' is too large");
+  return {stage_selector::kind::id_range, lo, hi};
+}
+
+// Whether the signature is present in an analysed stage; nullopt-like: `known` false when
+// the stage could not be analysed for it.
+bool present(signature sig, const stage_result& s, bool& known) {
+  known = s.analysed;
+  switch (sig) {
+    case signature::primary: return s.primary.pass;
+    case signature::secondary: return s.secondary.pass;
+    case signature::tertiary: return s.tertiary.pass;
+    case signature::failure:
+      known = s.analysed || s.failure.failed;  // a flagged failure needs no rates
+      return s.failure.failed;
+    case signature::crack_burst:
+      known = s.analysed && s.cracks.evaluated;
+      return s.cracks.burst;
+    case signature::damage_correlation:
+      known = s.analysed && s.cracks.evaluated;
+      return s.cracks.correlated;
+    default: known = false; return false;
+  }
+}
+
+}  // namespace
+
+const char* to_string(signature s) {
+  for (const auto& n : names)
+    if (n.sig == s) return n.name;
+  return "unknown";
+}
+
+bool is_global(signature s) {
+  return s == signature::stress_dependence || s == signature::creep_strain_increasing;
+}
+
+requirement parse_requirement(const std::string& spec) {
+  requirement r;
+  r.spec = spec;
+  const auto colon = spec.find(':');
+  std::string name = spec.substr(0, colon);
+  if (name.rfind("no-", 0) == 0) {
+    r.negated = true;
+    name = name.substr(3);
+  }
+  const auto it = std::find_if(std::begin(names), std::end(names),
+                               [&](const named& n) { return name == n.name; });
+  if (it == std::end(names)) {
+    std::string known;
+    for (const auto& n : names) known += std::string(known.empty() ? "" : ", ") + n.name;
+    bad(spec, "unknown signature '" + name + "' (known: " + known + ", each optionally no-)");
+  }
+  r.sig = it->sig;
+  if (is_global(r.sig)) {
+    if (colon != std::string::npos) bad(spec, std::string(it->name) + " takes no stages");
+    return r;
+  }
+  if (colon == std::string::npos || colon + 1 == spec.size())
+    bad(spec, "stages missing (e.g. " + std::string(it->name) + ":0-3)");
+  std::string list = spec.substr(colon + 1);
+  std::size_t pos = 0;
+  while (pos <= list.size()) {
+    const auto comma = list.find(',', pos);
+    const std::string item = list.substr(pos, comma == std::string::npos ? std::string::npos
+                                                                          : comma - pos);
+    r.stages.push_back(parse_item(spec, item));
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return r;
+}
+
+requirement_result check(const requirement& r, const analysis_result& a) {
+  requirement_result out;
+  out.req = r;
+  if (is_global(r.sig)) {
+    const auto& sd = a.stress;
+    const bool value = r.sig == signature::stress_dependence ? sd.pass : sd.creep_strain_increasing;
+    out.met = sd.evaluated && (value != r.negated);
+    return out;
+  }
+  std::set<long> want, have;
+  for (const auto& s : a.stages) have.insert(s.id);
+  for (const auto& sel : r.stages) {
+    switch (sel.k) {
+      case stage_selector::kind::all: want.insert(have.begin(), have.end()); break;
+      case stage_selector::kind::first:
+        if (!have.empty()) want.insert(*have.begin());
+        break;
+      case stage_selector::kind::last:
+        if (!have.empty()) want.insert(*have.rbegin());
+        break;
+      case stage_selector::kind::id_range:
+        for (long id = sel.lo; id <= sel.hi; ++id) {
+          if (have.count(id)) {
+            want.insert(id);
+          } else {
+            out.missing_stages.push_back(id);
+          }
+        }
+        break;
+    }
+  }
+  for (const auto& s : a.stages) {
+    if (!want.count(s.id)) continue;
+    out.stages.push_back(s.id);
+    bool known = false;
+    const bool p = present(r.sig, s, known);
+    if (!known) {
+      out.unanalysed_stages.push_back(s.id);
+    } else if (p == r.negated) {
+      out.failed_stages.push_back(s.id);
+    }
+  }
+  out.met = !out.stages.empty() && out.failed_stages.empty() && out.missing_stages.empty() &&
+            out.unanalysed_stages.empty();
+  return out;
+}
+
+}  // namespace rptdem::tools
