@@ -18,4 +18,9 @@
 #include "rptdem/kinetics/rpt.hpp"
 #include "rptdem/kinetics/rpt_params.hpp"
 
+#include "rptdem/contact/flat_joint.hpp"
 #include "rptdem/contact/linear.hpp"
+
+#include "rptdem/hybrid/assignment.hpp"
+#include "rptdem/hybrid/hybrid.hpp"
+#include "rptdem/hybrid/pair_hash.hpp"
