@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# Engine benchmark side by side with LAMMPS (docs/engine.md).
+#   benchmarks/engine/run_engine_bench.sh [BUILD_DIR] [REPETITIONS]
+# Builds nothing: BUILD_DIR (default build-bench) must hold benchmarks/engine/rptdem_bench_engine.
+# The LAMMPS inputs are looked up as ../shared/anchors/lammps relative to the repo root;
+# without them (or without `lmp`) LAMMPS is skipped with a message.
+# Prints medians: seconds per contact-step and per particle-step, 1 and 2 threads, and the
+# ratio rptdem / LAMMPS per contact-step on the same 3D packing.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+BUILD="${1:-$ROOT/build-bench}"
+REPS="${2:-5}"
+BIN="$BUILD/benchmarks/engine/rptdem_bench_engine"
+ANCH="$ROOT/../shared/anchors/lammps"
+WORK="$BUILD/bench-engine-work"
+mkdir -p "$WORK"
+[ -x "$BIN" ] || { echo "missing $BIN: build target rptdem_bench_engine first" >&2; exit 1; }
+
+have_lmp=0
+if command -v lmp >/dev/null 2>&1 && [ -f "$ANCH/in.prep" ] && [ -f "$ANCH/in.bench" ]; then
+  have_lmp=1
+else
+  echo "LAMMPS skipped: need 'lmp' on PATH and $ANCH/in.prep, in.bench" >&2
+fi
+
+DATA=""
+if [ $have_lmp = 1 ]; then
+  DATA="$WORK/packing_50k.data"
+  if [ ! -f "$DATA" ]; then
+    echo "building the 50k-sphere packing with LAMMPS (in.prep, once)..." >&2
+    (cd "$WORK" && lmp -in "$ANCH/in.prep" -var NX 50 -var NY 40 -var NZ 25 -var out packing_50k \
+       -log prep.log -screen none)
+  fi
+fi
+
+echo "rptdem engine ($REPS repetitions, medians)..." >&2
+RPTDEM_BENCH_DATA="$DATA" "$BIN" --benchmark_repetitions="$REPS" \
+  --benchmark_report_aggregates_only=true --benchmark_format=json > "$WORK/engine.json"
+
+LMP_PAIR=(); LMP_STEP=(); LMP_C=""
+if [ $have_lmp = 1 ]; then
+  for t in 1 2; do
+    for r in $(seq 1 "$REPS"); do
+      log="lmp_t${t}_r${r}.log"
+      if [ "$t" = 1 ]; then
+        (cd "$WORK" && lmp -in "$ANCH/in.bench" -var data "$DATA" -var model hooke -log "$log" -screen none)
+      elif command -v mpirun >/dev/null 2>&1; then
+        (cd "$WORK" && mpirun --allow-run-as-root --oversubscribe -np 2 lmp -in "$ANCH/in.bench" \
+           -var data "$DATA" -var model hooke -log "$log" -screen none) ||
+          echo "mpirun -np 2 failed: LAMMPS 2-rank row skipped" >&2
+      else
+        echo "no mpirun: LAMMPS 2-rank row skipped" >&2
+      fi
+    done
+  done
+fi
+
+python3 - "$WORK" "$REPS" "$have_lmp" <<'PY'
+import json, re, statistics, sys, glob, os
+work, reps, have_lmp = sys.argv[1], int(sys.argv[2]), sys.argv[3] == "1"
+j = json.load(open(os.path.join(work, "engine.json")))
+rows = {}
+for b in j["benchmarks"]:
+    if b.get("aggregate_name") != "median": continue
+    parts = b["run_name"].split("/")  # NAME/THREADS[/real_time]
+    rows[(parts[0], int(parts[1]))] = b
+print("%-36s %3s %9s %8s %14s %14s" % ("benchmark", "thr", "particles", "contacts", "ns/contact-step", "ns/particle-step"))
+for (name, thr), b in sorted(rows.items()):
+    print("%-36s %3d %9d %8d %14.1f %14.1f" % (name, thr, b["particles"], b["contacts"],
+          b["s_per_contact_step"] * 1e9, b["s_per_particle_step"] * 1e9))
+if not have_lmp:
+    print("LAMMPS: skipped"); sys.exit(0)
+for thr in (1, 2):
+    pair, loop, ncont = [], [], None
+    for f in sorted(glob.glob(os.path.join(work, "lmp_t%d_r*.log" % thr))):
+        txt = open(f).read()
+        loops = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", txt)
+        pairs = re.findall(r"^Pair\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", txt, re.M)
+        m = re.search(r"BENCH_RESULT .* contacts ([0-9.eE+-]+)", txt)
+        if not loops or not pairs or not m: continue
+        t, procs, steps, atoms = float(loops[-1][0]), int(loops[-1][1]), int(loops[-1][2]), int(loops[-1][3])
+        ncont = float(m.group(1))
+        # core-seconds per contact-step would multiply by procs; we report wall time per
+        # contact-step, as for the engine (same cores used).
+        loop.append(t / (steps * ncont)); pair.append(float(pairs[-1]) / (steps * ncont))
+    if not loop:
+        print("LAMMPS %d rank(s): no result" % thr); continue
+    lp, ll = statistics.median(pair), statistics.median(loop)
+    print("%-36s %3d %9s %8d %14.1f %14s   (Pair only: %.1f ns)" % ("lammps gran/hooke/history", thr, "-", ncont, ll * 1e9, "-", lp * 1e9))
+    e = rows.get(("BM_engine_3d_packing_lm", thr))
+    if e:
+        print("  ratio rptdem LM (no RPT) / LAMMPS whole step, %d thread(s): %.2f" % (thr, e["s_per_contact_step"] / ll))
+    e = rows.get(("BM_engine_3d_packing_lm_rpt", thr))
+    if e:
+        print("  ratio rptdem LM + RPT   / LAMMPS whole step, %d thread(s): %.2f" % (thr, e["s_per_contact_step"] / ll))
+PY

@@ -1,0 +1,136 @@
+// engine/install.hpp: installation of the bonded material after genesis (physics.md 3.9, 4):
+// every grain pair with contact gap g_c <= g_i gets a contact; the hybrid assignment
+// (rptdem/hybrid/assignment.hpp, exact fraction or pair hash, LM fraction and seed from the
+// config) chooses LM or flat joint; a flat joint's type (bonded / gapped / slit with
+// fractions phi_B, phi_G) and strengths (normal, truncated > 0) are drawn per pair from the
+// pair hash, so they do not depend on contact order or thread count. A flat joint replacing
+// a loaded LM contact starts with that force (PFC "initialize force"), so an equilibrated
+// sample stays at rest.
+#pragma once
+
+#include "engine/simulation.hpp"
+
+#include "rptdem/contact/flat_joint_params.hpp"
+#include "rptdem/hybrid/assignment.hpp"
+#include "rptdem/hybrid/pair_hash.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+namespace rptdem::engine {
+
+struct install_spec {
+  double gap = 0.0;              ///< installation gap g_i [m]
+  double lm_fraction = 0.1;      ///< r_LM [-] (physics.md 4)
+  std::uint64_t seed = 1;        ///< seed of the assignment and of the draws
+  bool exact_fraction = true;    ///< exact fraction by seeded shuffle, else pair-hash draws
+  double phi_bonded = 0.9;       ///< phi_B [-]
+  double phi_gapped = 0.0;       ///< phi_G [-]; slit = 1 - phi_B - phi_G
+  double sigma_c_sd = 0.0;       ///< standard deviation of sigma_c [Pa] (mean in the FJ params)
+  double coh_sd = 0.0;           ///< standard deviation of c [Pa]
+  bool init_force = true;        ///< bonded/slit joints start with the replaced LM force
+
+  void validate() const {
+    check::non_negative("install.gap", gap, "m");
+    check::in_range("install.lm_fraction", lm_fraction, "-", 0.0, 1.0);
+    check::in_range("install.phi_bonded", phi_bonded, "-", 0.0, 1.0);
+    check::in_range("install.phi_gapped", phi_gapped, "-", 0.0, 1.0 - phi_bonded);
+    check::non_negative("install.sigma_c_sd", sigma_c_sd, "Pa");
+    check::non_negative("install.coh_sd", coh_sd, "Pa");
+  }
+};
+
+/// A standard normal variate of the unordered pair (i, j) and a stream number (Box-Muller
+/// on two pair-hash uniforms).
+inline double pair_normal(std::uint64_t i, std::uint64_t j, std::uint64_t seed,
+                          std::uint64_t stream) {
+  const double u1 = pair_uniform(i, j, mix64(seed + 0x1000 * (stream + 1)));
+  const double u2 = pair_uniform(i, j, mix64(seed + 0x1000 * (stream + 1) + 1));
+  const double r = std::sqrt(-2.0 * std::log(1.0 - u1));  // 1 - u1 in (0, 1]
+  return r * std::cos(2.0 * 3.14159265358979323846 * u2);
+}
+
+/// A normal draw truncated at > 0 by redrawing on further streams (bounded: then the mean).
+inline double positive_normal(double mean, double sd, std::uint64_t i, std::uint64_t j,
+                              std::uint64_t seed, std::uint64_t stream) {
+  if (!(sd > 0.0)) return mean;
+  for (std::uint64_t k = 0; k < 16; ++k) {
+    const double v = mean + sd * pair_normal(i, j, seed, stream * 16 + k);
+    if (v > 0.0) return v;
+  }
+  return mean;
+}
+
+struct install_report {
+  std::size_t candidates = 0, lm = 0, bonded = 0, gapped = 0, slit = 0;
+};
+
+/// Installs the hybrid LM + FJ material: law 0 of Sim must be the LM, law FJ the flat joint.
+template <std::size_t FJ, class Sim>
+install_report install_hybrid(Sim& s, const install_spec& spec) {
+  spec.validate();
+  using model = typename Sim::model;
+  using fj_law = typename model::template law<FJ>;
+  // The candidates (g_c <= g_i), for the assignment policy.
+  s.extra_cutoff_ = spec.gap;
+  s.rebuild();
+  s.extra_cutoff_ = 0.0;
+  s.compute_forces();  // LM forces to hand over
+  std::vector<particle_pair> cand;
+  std::vector<std::size_t> where;
+  for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+    if (s.pair_kinematics(c).gap <= spec.gap) {
+      cand.push_back({s.P.id[s.contacts[c].i], s.P.id[s.contacts[c].j]});
+      where.push_back(c);
+    }
+  }
+  assignment_params ap{spec.lm_fraction, spec.seed};
+  std::vector<model_id> law(cand.size());
+  if (spec.exact_fraction) {
+    exact_fraction_assignment(ap).assign(std::span<const particle_pair>(cand), std::span<model_id>(law));
+  } else {
+    pair_hash_assignment a(ap);
+    for (std::size_t k = 0; k < cand.size(); ++k) law[k] = a.assign(cand[k].i, cand[k].j);
+  }
+  // Per contact index: the assigned law (the install() callback sees contact indices).
+  std::vector<model_id> by_contact(s.contacts.size(), lm_model_id);
+  for (std::size_t k = 0; k < cand.size(); ++k) by_contact[where[k]] = law[k] == lm_model_id ? lm_model_id : static_cast<model_id>(FJ);
+  std::vector<vec<Sim::dim>> force(s.contacts.size());
+  for (std::size_t c = 0; c < s.contacts.size(); ++c) force[c] = s.contact_force(c);
+
+  install_report rep;
+  rep.candidates = cand.size();
+  const auto& fp = std::get<FJ>(s.params);
+  for (auto m : law) rep.lm += m == lm_model_id ? 1 : 0;
+  auto assign = [&](std::size_t c) { return by_contact[c]; };
+  auto make = [&](auto I, std::size_t c, const auto& kin) {
+    constexpr std::size_t L = decltype(I)::value;
+    using law_t = typename model::template law<L>;
+    if constexpr (L == FJ) {
+      const std::uint64_t a = s.P.id[s.contacts[c].i], b = s.P.id[s.contacts[c].j];
+      const double u = pair_uniform(a, b, mix64(spec.seed ^ 0x7479706573ull));  // "types"
+      auto in = default_install<Sim::dim>(fp, u < spec.phi_bonded ? fj_interface::bonded
+                                                : (u < spec.phi_bonded + spec.phi_gapped
+                                                       ? fj_interface::gapped
+                                                       : fj_interface::slit));
+      in.sigma_c = positive_normal(fp.sigma_c, spec.sigma_c_sd, a, b, spec.seed, 1);
+      in.coh = positive_normal(fp.coh, spec.coh_sd, a, b, spec.seed, 2);
+      if (spec.init_force && in.type != fj_interface::gapped) in.init_force = force[c];
+      (in.type == fj_interface::bonded ? rep.bonded
+                                       : (in.type == fj_interface::gapped ? rep.gapped : rep.slit))++;
+      return fj_law::initial(std::get<FJ>(s.params), kin, in);
+    } else {
+      return law_t::initial(std::get<L>(s.params), kin);
+    }
+  };
+  // install() rebuilds from the same positions with the same cutoff: the same contact list.
+  const std::size_t n_before = s.contacts.size();
+  s.install(spec.gap, assign, make);
+  if (s.contacts.size() != n_before) throw std::logic_error("engine: contact list changed during installation");
+  return rep;
+}
+
+}  // namespace rptdem::engine

@@ -1,0 +1,269 @@
+// rptdem_engine_run: runs a configured bonded sample on the example engine: genesis by
+// radius expansion, hybrid LM + FJ installation, then axial creep stages under a lateral
+// servo (physics.md 5.6), with the output contract of docs/engine.md (history.csv,
+// summary.json, config.toml, vtk/, plots/), a progress line, and checkpoint/restart.
+//   rptdem_engine_run --preset quick --out out/run --set load.stress=[3e5,5e5]
+#include "engine/box.hpp"
+#include "engine/checkpoint.hpp"
+#include "engine/driver_schema.hpp"
+#include "engine/genesis.hpp"
+#include "engine/install.hpp"
+#include "engine/output.hpp"
+#include "engine/protocol.hpp"
+
+#include "io/checkpoint.hpp"
+#include "io/cli.hpp"
+#include "io/files.hpp"
+#include "io/progress.hpp"
+
+#include "rptdem/contact/flat_joint.hpp"
+#include "rptdem/contact/linear.hpp"
+#include "rptdem/kinetics/presets.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+using namespace rptdem;
+
+namespace {
+
+template <int Dim>
+using fj_of = std::conditional_t<Dim == 2, flat_joint_model<2, 2>, flat_joint_model<3, 1, 3>>;
+template <int Dim>
+using sim_of = engine::simulation<Dim, linear_model<Dim>, fj_of<Dim>>;
+
+template <int Dim>
+void configure(sim_of<Dim>& s, const io::config& c) {
+  const auto rpt = c.get<std::string>("rpt.material") == "slate" ? presets::slate()
+                                                                  : presets::pseudo_rock();
+  auto& lm = std::get<0>(s.params);
+  lm.emod = c.get<double>("lm.emod");
+  lm.kratio = c.get<double>("lm.kratio");
+  lm.mu = c.get<double>("lm.mu");
+  lm.rpt = rpt;
+  s.wall_params = lm;
+  s.wall_params.mu = c.get<double>("wall.mu");
+  auto& fj = std::get<1>(s.params);
+  fj.emod = c.get<double>("fj.emod");
+  fj.kratio = c.get<double>("fj.kratio");
+  fj.sigma_c = c.get<double>("fj.sigma_c");
+  fj.coh = c.get<double>("fj.coh");
+  fj.phi_deg = c.get<double>("fj.phi_deg");
+  fj.mu = c.get<double>("fj.mu");
+  fj.g_install = c.get<double>("fj.g_install");
+  fj.rpt = rpt;
+  s.settings.density = c.get<double>("sample.density");
+  s.settings.density_scale = c.get<double>("host.density_scale");
+  s.settings.kappa = c.get<double>("host.kappa");
+  s.settings.lab_map = c.get<double>("host.lab_map");
+  s.settings.local_damping = c.get<double>("host.damping");
+  s.settings.dt_safety = c.get<double>("host.dt_safety");
+}
+
+template <int Dim>
+int run(const io::config& cfg, const io::cli_options& opt) {
+  using Sim = sim_of<Dim>;
+  Sim s;
+  configure<Dim>(s, cfg);
+  vec<Dim> size;
+  size[0] = cfg.get<double>("sample.width");
+  size[1] = cfg.get<double>("sample.height");
+  if constexpr (Dim == 3) size[2] = cfg.get<double>("sample.depth");
+  io::output_layout out(opt.out_dir);
+  io::write_text_file(out.config_toml, cfg.to_toml());
+  io::progress prog(io::progress::options{.quiet = opt.quiet});
+  const auto wall0 = std::chrono::steady_clock::now();
+  engine::box<Dim> b;
+  engine::install_report ir;
+  engine::genesis_report gr;
+
+  // The loading protocol (rebuilt identically on restart; the checkpoint holds its position).
+  const auto stresses = cfg.get<std::vector<double>>("load.stress");
+  const double conf = cfg.get<double>("load.confinement");
+  auto make_protocol = [&]() {
+    engine::protocol<Sim> pr;
+    for (std::size_t k = 0; k < stresses.size(); ++k) {
+      engine::stage<Sim> st;
+      st.name = "creep " + std::to_string(k + 1) + "/" + std::to_string(stresses.size());
+      const double lab_h = cfg.get<double>("load.stage_lab_h");
+      if (lab_h > 0.0) st.duration_lab = lab_h * 3600.0;
+      else st.steps = static_cast<std::uint64_t>(cfg.get<std::int64_t>("load.stage_steps"));
+      engine::axis_setting top;
+      top.group = b.group[3];
+      top.axis = 1;
+      top.target = stresses[k];
+      top.ramp_fraction = cfg.get<double>("load.ramp_fraction");
+      st.axes.push_back(top);
+      st.axes.push_back({b.group[2], 1, engine::drive::fixed});
+      for (int f = 0; f < 2; ++f) {
+        engine::axis_setting a;
+        a.group = b.group[f];
+        a.axis = 0;
+        a.target = conf;
+        st.axes.push_back(a);
+      }
+      if constexpr (Dim == 3)
+        for (int f = 4; f < 6; ++f) {
+          engine::axis_setting a;
+          a.group = b.group[f];
+          a.axis = 2;
+          a.target = conf;
+          st.axes.push_back(a);
+        }
+      st.on_step = [&b](Sim& sim, double) { b.update_areas(sim); };
+      pr.stages.push_back(st);
+    }
+    return pr;
+  };
+
+  engine::recorder<Sim> rec;
+  engine::protocol<Sim> pr;
+  std::size_t rows_at_checkpoint = 0;
+  const std::string kind = engine::checkpoint_kind<Sim>();
+  if (!opt.restart.empty()) {
+    // Same configuration, geometry without grains, then the state from the checkpoint.
+    io::checkpoint_reader r(opt.restart, kind, engine::checkpoint_version);
+    if (r.get_string() != cfg.to_toml())
+      throw io::checkpoint_error("rptdem checkpoint '" + opt.restart.string() +
+                                 "': it was written with another configuration");
+    b = engine::make_box(s, vec<Dim>::Zero(), size);
+    s.prepare();
+    pr = make_protocol();
+    rows_at_checkpoint = r.get<std::uint64_t>();
+    for (int a = 0; a < Dim; ++a) b.size0[a] = r.get<double>();
+    engine::load(s, r);
+    engine::load(pr, r);
+    r.expect_end();
+    prog.message("restarted from " + opt.restart.string() + " at step " + std::to_string(s.step_count));
+  } else {
+    engine::genesis_spec<Dim> g;
+    g.size = size;
+    g.r_min = cfg.get<double>("sample.r_min");
+    g.r_max = cfg.get<double>("sample.r_max");
+    g.porosity = cfg.get<double>("sample.porosity");
+    g.seed = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.seed"));
+    g.sigma0 = cfg.get<double>("sample.sigma0");
+    g.grow_steps = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.grow_steps"));
+    g.settle_max = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.settle_max"));
+    prog.update({.stage = "genesis", .step = 0});
+    gr = engine::radius_expansion(s, g, b);
+    engine::install_spec in;
+    in.gap = cfg.get<double>("fj.g_install");
+    in.lm_fraction = cfg.get<double>("hybrid.lm_fraction");
+    in.seed = static_cast<std::uint64_t>(cfg.get<std::int64_t>("hybrid.seed"));
+    in.phi_bonded = cfg.get<double>("hybrid.phi_bonded");
+    in.phi_gapped = cfg.get<double>("hybrid.phi_gapped");
+    in.sigma_c_sd = cfg.get<double>("fj.sigma_c_sd");
+    in.coh_sd = cfg.get<double>("fj.coh_sd");
+    ir = engine::install_hybrid<1>(s, in);
+    s.compute_forces();
+    b.size0 = b.size(s);  // strains of the loading stages are measured from here
+    pr = make_protocol();
+    if (!gr.static_reached)
+      prog.message("warning: genesis did not reach a static state at sigma0 (worst face error " +
+                   io::format_double(gr.stress_error) +
+                   "); raise sample.settle_max, or the porosity target is too dense (3D "
+                   "spheres: >= 0.36)");
+    prog.message("genesis: " + std::to_string(gr.grains) + " grains, porosity " +
+                 io::format_double(gr.porosity) + ", installed " + std::to_string(ir.candidates) +
+                 " contacts (" + std::to_string(ir.lm) + " LM)");
+  }
+  rec.add("stage", [&pr](const Sim&) { return static_cast<double>(pr.index); });
+  rec.add("axial_strain", [&b](const Sim& x) { return b.strain(x, 1); });
+  rec.add("axial_stress_Pa", [&b](const Sim& x) { return b.stress(x, 3); });
+  rec.add("lateral_strain", [&b](const Sim& x) { return b.strain(x, 0); });
+  rec.add("lateral_stress_Pa", [&b](const Sim& x) { return b.axis_stress(x, 0); });
+  if (opt.restart.empty()) rec.open(out);
+  else rec.open(out, rows_at_checkpoint, s.t_rpt);
+  if (opt.restart.empty()) {
+    rec.row(s);
+    rec.snapshot(s);
+  }
+
+  const auto rec_every = static_cast<std::uint64_t>(cfg.get<std::int64_t>("output.record_every"));
+  const auto vtk_every = static_cast<std::uint64_t>(cfg.get<std::int64_t>("output.vtk_every"));
+  const auto ck_every = static_cast<std::uint64_t>(cfg.get<std::int64_t>("checkpoint.every"));
+  auto checkpoint = [&]() {
+    io::checkpoint_writer w(kind, engine::checkpoint_version);
+    w.put(cfg.to_toml());
+    w.put(static_cast<std::uint64_t>(rec.rows()));
+    for (int a = 0; a < Dim; ++a) w.put(b.size0[a]);
+    engine::save(s, w);
+    engine::save(pr, w);
+    w.commit(out.checkpoint);
+  };
+  std::vector<double> marks;
+  while (!pr.done()) {
+    const bool ended = pr.advance(s);
+    const std::uint64_t n = s.step_count;
+    if (ended || n % rec_every == 0) rec.row(s);
+    if (ended || (vtk_every && n % vtk_every == 0)) rec.snapshot(s);
+    if (ended) marks.push_back(s.t_rpt);
+    if (ended || (ck_every && n % ck_every == 0)) checkpoint();
+    if (!pr.done())
+      prog.update({.stage = pr.stages[pr.index].name, .fraction = pr.fraction(s),
+                   .strain = b.strain(s, 1),
+                   .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
+                   .step = static_cast<std::int64_t>(n)});
+  }
+  prog.finish({.stage = "done", .fraction = 1.0, .strain = b.strain(s, 1),
+               .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
+               .step = static_cast<std::int64_t>(s.step_count)});
+  rec.plot("axial_strain_vs_time.png", "t_dem_s", "t_DEM [s]", {{"axial_strain", "axial strain"}},
+           "strain [%]", marks, 100.0);
+  rec.plot("axial_stress_vs_time.png", "t_dem_s", "t_DEM [s]",
+           {{"axial_stress_Pa", "axial"}, {"lateral_stress_Pa", "lateral"}}, "stress [MPa]", marks, 1e-6);
+  rec.plot("cracks_vs_time.png", "t_dem_s", "t_DEM [s]",
+           {{"cracks_tension", "tension"}, {"cracks_shear", "shear"}}, "cracks [-]", marks);
+  rec.plot("unbalanced_ratio.png", "step", "step", {{"unbalanced_ratio", "R_u"}}, "R_u [-]", {}, 1.0, true);
+
+  nlohmann::json j;
+  j["dim"] = Dim;
+  j["grains"] = s.P.size();
+  j["steps"] = s.step_count;
+  j["t_mech_s"] = s.t_mech;
+  j["t_dem_s"] = s.t_rpt;
+  j["t_lab_h"] = s.t_lab() / 3600.0;
+  j["axial_strain"] = b.strain(s, 1);
+  j["axial_stress_Pa"] = b.stress(s, 3);
+  j["cracks_tension"] = s.cracks_tension;
+  j["cracks_shear"] = s.cracks_shear;
+  j["contacts_per_law"] = s.contacts_per_law();
+  if (opt.restart.empty()) {
+    j["genesis"] = {{"porosity", gr.porosity}, {"steps", gr.steps}, {"static", gr.static_reached}};
+    j["installation"] = {{"candidates", ir.candidates}, {"lm", ir.lm}, {"bonded", ir.bonded},
+                         {"slit", ir.slit}, {"gapped", ir.gapped}};
+  }
+  j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  j["threads"] = omp_get_max_threads();
+  j["config"] = io::to_json(cfg);
+  io::write_summary(out.summary_json, j);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto schema = engine::driver_schema();
+  const auto cl = io::parse_cli(argc, argv,
+                                {.program = "rptdem_engine_run",
+                                 .description = "Bonded sample on the rptdem example engine: "
+                                                "genesis, hybrid installation, creep stages.",
+                                 .default_out = "out/engine_run",
+                                 .keys = &schema});
+  if (cl.should_exit) {
+    (cl.exit_code ? std::cerr : std::cout) << cl.message;
+    return cl.exit_code;
+  }
+  try {
+    if (cl.options.threads > 0) omp_set_num_threads(cl.options.threads);
+    const io::config cfg = io::config::resolve(schema, cl.options.sources());
+    return cfg.get<int>("run.dim") == 2 ? run<2>(cfg, cl.options) : run<3>(cfg, cl.options);
+  } catch (const std::exception& e) {
+    std::cerr << "rptdem_engine_run: " << e.what() << "\n";
+    return 1;
+  }
+}
