@@ -67,3 +67,12 @@ TEST_CASE("tilt maps n_old to n_new and preserves lengths; twirl rotates about n
   const Eigen::Vector3d n = Eigen::Vector3d::UnitZ(), s = Eigen::Vector3d::UnitX();
   CHECK((tilt(s, n, -n) - s).norm() == 0.0);
 }
+
+TEST_CASE("twirl: the small-angle series equals sin/cos to round-off") {
+  const Eigen::Vector3d n = Eigen::Vector3d(1.0, 2.0, 2.0) / 3.0;
+  const Eigen::Vector3d v = Eigen::Vector3d(2.0, -1.0, 0.0);  // in the plane of n
+  for (double theta : {1e-9, 1e-6, 3e-4, 9.99e-4, -7e-4, 1.001e-3}) {
+    const Eigen::Vector3d ref = v * std::cos(theta) + n.cross(v) * std::sin(theta);
+    CHECK((twirl(v, n, theta) - ref).norm() <= 4e-16 * v.norm());
+  }
+}

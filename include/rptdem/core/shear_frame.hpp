@@ -30,7 +30,18 @@ inline Eigen::Vector3d tilt(const Eigen::Vector3d& v, const Eigen::Vector3d& n_o
 /// Rotate an in-plane vector v about unit n by angle theta (right-handed).
 inline Eigen::Vector3d twirl(const Eigen::Vector3d& v, const Eigen::Vector3d& n, double theta) {
   if (theta == 0.0) return v;
-  return v * std::cos(theta) + n.cross(v) * std::sin(theta) + n * (n.dot(v) * (1.0 - std::cos(theta)));
+  double s, c1;  // sin(theta) and 1 - cos(theta)
+  if (std::fabs(theta) < 1e-3) {
+    // Per-step twirl angles are tiny: Taylor series, exact to double precision here
+    // (next terms theta^7/5040 and theta^6/720), and far cheaper than sin/cos.
+    const double t2 = theta * theta;
+    s = theta * (1.0 - t2 / 6.0 * (1.0 - t2 / 20.0));
+    c1 = 0.5 * t2 * (1.0 - t2 / 12.0);
+  } else {
+    s = std::sin(theta);
+    c1 = 1.0 - std::cos(theta);
+  }
+  return v * (1.0 - c1) + n.cross(v) * s + n * (n.dot(v) * c1);
 }
 
 /// Full update of an in-plane vector for one step: tilt, twirl by 0.5 (w1 + w2).n dt, then
