@@ -17,8 +17,9 @@ san="$build-sanitize"
 cmake -S . -B "$san" -DCMAKE_BUILD_TYPE=Debug -DRPTDEM_SANITIZE=ON \
   -DRPTDEM_BUILD_BENCHMARKS=OFF -DRPTDEM_BUILD_EXAMPLES=ON > /dev/null
 targets=(rptdem_unit_tests)
+available=$(cmake --build "$san" --target help)  # not piped into grep -q: SIGPIPE + pipefail
 for t in rptdem_engine_io_tests rptdem_tools_tests; do
-  if cmake --build "$san" --target help | grep -q "^\.\.\. $t\$"; then targets+=("$t"); fi
+  if grep -qx "\.\.\. $t" <<< "$available"; then targets+=("$t"); fi
 done
 cmake --build "$san" -j "$jobs" --target "${targets[@]}"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
