@@ -1,10 +1,20 @@
 #!/usr/bin/env bash
-# Runs the main example end to end: installs what is missing, builds, runs.
+# Runs the main example end to end: the paper's first case, the uniaxial compression
+# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; about 11
+# minutes on one core), then checks its creep signatures. Results in out/ucmct/
+# (override with RPTDEM_OUT). Installs what is missing, builds, runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
 jobs=$(nproc 2> /dev/null || echo 2)
 build=${RPTDEM_BUILD_DIR:-build}
+out=${RPTDEM_OUT:-out/ucmct}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
-cmake --build "$build" -j "$jobs" --target rptdem_embed
-"$build/examples/embed/rptdem_embed"
+cmake --build "$build" -j "$jobs" --target rptdem_ucmct rptdem_creep_signature
+"$build/examples/ucmct/rptdem_ucmct" --config examples/ucmct/ucmct.toml --preset default \
+  --out "$out" "$@"
+# The verdict of physics.md 7.2 per stage (JSON); informative here, so it never fails the run.
+"$build/examples/tools/rptdem_creep_signature" "$out/history.csv" --time t_lab_h \
+  --strain axial_strain --stress stress_target_Pa --cracks cracks_total --failure-column failed \
+  > "$out/signatures.json" || true
+echo "run_example: results in $out (history.csv, summary.json, plots/, vtk/, signatures.json)"

@@ -1,0 +1,6 @@
+# Case 1 of the paper: the uniaxial compression multistage creep test on slate
+# (docs/ucmct.md). Needs the example engine with its I/O layer.
+if(TARGET rptdem_engine AND TARGET rptdem_engine_io)
+  add_executable(rptdem_ucmct ucmct_main.cpp)
+  target_link_libraries(rptdem_ucmct PRIVATE rptdem_engine rptdem_project_options)
+endif()

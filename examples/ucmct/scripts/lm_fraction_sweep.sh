@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Sensitivity of creep strain to the LM fraction (issue 5 item 3; physics.md 4, 7.2
+# "model-control trends"): one single-stage creep run (the calibration UCCT) per LM fraction
+# r_LM in {0, 0.05, 0.10, 0.20, 0.30}, all at the same absolute stage stress, so only the
+# law assignment changes. Writes OUT/lm_sweep.csv (r_LM, creep strain, instantaneous strain,
+# min rate, failed) and OUT/lm_fraction_sweep.png (creep strain against lab time).
+#   scripts/lm_fraction_sweep.sh BUILD_DIR OUT_DIR PEAK_PA [RATIO] [extra --set args...]
+# PEAK_PA: sigma_peak of the reference sample (summary.json short_term.sigma_peak_Pa).
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+build="$1"; out="$2"; peak="$3"; ratio="${4:-0.7}"; shift 4 || shift $#
+exe="$build/examples/ucmct/rptdem_ucmct"
+mkdir -p "$out"
+echo "r_lm,stress_Pa,instantaneous_strain,creep_strain,min_strain_rate_per_h,failed" > "$out/lm_sweep.csv"
+plots=()
+for r in 0 0.05 0.1 0.2 0.3; do
+  d="$out/lm_$r"
+  "$exe" --config "$here/ucmct.toml" --quiet --out "$d" --set hybrid.lm_fraction="$r" \
+    --set short.run=false --set creep.peak_override="$peak" --set "creep.ratios=[$ratio]" "$@"
+  # stages.csv: stage,stress_ratio,stress_Pa,duration_lab_h,inst,creep,min_rate,cracks,failed
+  awk -F, -v r="$r" 'NR == 2 { print r "," $3 "," $5 "," $6 "," $7 "," $9 }' "$d/stages.csv" >> "$out/lm_sweep.csv"
+  plots+=("'$d/history.csv' using (column(\"t_lab_h\")):(100*column(\"axial_strain\")) with lines title 'r_{LM} = $r'")
+done
+{
+  echo "set terminal pngcairo size 1000,650; set output '$out/lm_fraction_sweep.png'"
+  echo "set datafile separator ','; set key top left; set grid"
+  echo "set xlabel 't_{lab} [h]'; set ylabel 'axial strain [%]'"
+  echo "set title 'single-stage creep at $ratio x sigma_{peak} ($peak Pa): LM fraction'"
+  printf 'plot %s\n' "$(IFS=,; echo "${plots[*]}")"
+} > "$out/lm_fraction_sweep.gp"
+gnuplot "$out/lm_fraction_sweep.gp"
+cat "$out/lm_sweep.csv"

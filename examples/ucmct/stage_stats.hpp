@@ -1,0 +1,72 @@
+// stage_stats.hpp: the per-stage numbers of a creep stage from its recorded (t, strain)
+// rows (physics.md 7 conventions): instantaneous strain (the ramp), creep strain (the hold),
+// and the minimum of the smoothed strain rate, by central differences over a window of a
+// few per cent of the hold, on a uniform resampling (rows are unevenly spaced).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace ucmct {
+
+struct sample_row {
+  double t = 0.0;       ///< lab time [h]
+  double strain = 0.0;  ///< axial strain [-]
+};
+
+struct stage_numbers {
+  double instantaneous_strain = 0.0;  ///< strain gained during the ramp [-]
+  double creep_strain = 0.0;          ///< strain gained during the hold [-]
+  double min_rate_per_h = std::numeric_limits<double>::quiet_NaN();  ///< [1/h]
+  double t_min_rate_h = std::numeric_limits<double>::quiet_NaN();    ///< from stage start [h]
+};
+
+/// Linear interpolation of the rows (sorted by t) at time t.
+inline double interpolate(const std::vector<sample_row>& r, double t) {
+  if (r.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (t <= r.front().t) return r.front().strain;
+  if (t >= r.back().t) return r.back().strain;
+  const auto it = std::lower_bound(r.begin(), r.end(), t,
+                                   [](const sample_row& a, double v) { return a.t < v; });
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  return b.t > a.t ? a.strain + (b.strain - a.strain) * (t - a.t) / (b.t - a.t) : b.strain;
+}
+
+/// Smoothed rate on `n` uniform intervals of [t0, t1], central differences over +-window/2
+/// (one-sided at the ends). Returns (time, rate) pairs.
+inline std::vector<sample_row> smoothed_rate(const std::vector<sample_row>& r, double t0, double t1,
+                                             double window, int n = 200) {
+  std::vector<sample_row> out;
+  if (!(t1 > t0) || n < 2) return out;
+  const double h = 0.5 * window;
+  for (int k = 0; k <= n; ++k) {
+    const double t = t0 + (t1 - t0) * k / n;
+    const double a = std::max(t0, t - h), b = std::min(t1, t + h);
+    if (!(b > a)) continue;
+    out.push_back({t, (interpolate(r, b) - interpolate(r, a)) / (b - a)});
+  }
+  return out;
+}
+
+/// Numbers of one stage from its rows: stage start t_start, ramp end t_ramp, stage end t_end.
+inline stage_numbers stage_summary(const std::vector<sample_row>& r, double t_start, double t_ramp,
+                                   double t_end, double window_fraction = 0.05) {
+  stage_numbers s;
+  if (r.size() < 2) return s;
+  const double e0 = interpolate(r, t_start), e1 = interpolate(r, t_ramp), e2 = interpolate(r, t_end);
+  s.instantaneous_strain = e1 - e0;
+  s.creep_strain = e2 - e1;
+  const auto rate = smoothed_rate(r, t_ramp, t_end, window_fraction * (t_end - t_ramp));
+  for (const auto& p : rate)
+    if (!(p.strain >= s.min_rate_per_h)) {
+      s.min_rate_per_h = p.strain;
+      s.t_min_rate_h = p.t - t_start;
+    }
+  return s;
+}
+
+}  // namespace ucmct

@@ -1,0 +1,512 @@
+// rptdem_ucmct: the paper's first case, the uniaxial compression multistage creep test on
+// slate (physics.md 6(a); protocol 5.6; clocks 1.6.5 / 1.6.8; acceptance 7.2), on the
+// example engine. One genesis + hybrid LM/FJ installation; a copy of the installed sample
+// runs the short-term test (constant platen velocity) that measures sigma_peak, E and nu;
+// the original then runs the creep stages at fractions of that measured sigma_peak, each a
+// ramp plus a hold of creep.stage_lab_h of lab time, stopping at creep failure.
+//   rptdem_ucmct --config examples/ucmct/ucmct.toml --preset quick --out out/ucmct_quick
+// Outputs (docs/engine.md contract): DIR/history.csv (creep), DIR/short_term/history.csv,
+// DIR/summary.json, DIR/config.toml, DIR/creep_rate.csv, DIR/vtk/, DIR/plots/*.png.
+#include "stage_stats.hpp"
+#include "ucmct_schema.hpp"
+
+#include "engine/box.hpp"
+#include "engine/genesis.hpp"
+#include "engine/install.hpp"
+#include "engine/output.hpp"
+#include "engine/protocol.hpp"
+
+#include "io/cli.hpp"
+#include "io/files.hpp"
+#include "io/history.hpp"
+#include "io/plots.hpp"
+#include "io/progress.hpp"
+
+#include "rptdem/contact/flat_joint.hpp"
+#include "rptdem/contact/linear.hpp"
+#include "rptdem/kinetics/presets.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace rptdem;
+
+namespace {
+
+constexpr int Dim = 2;
+using sim_t = engine::simulation<Dim, linear_model<Dim>, flat_joint_model<2, 2>>;
+// Face order of engine::box: x-, x+, y-, y+.
+constexpr int face_bottom = 2, face_top = 3;
+
+void configure(sim_t& s, const io::config& c) {
+  const auto rpt = c.get<std::string>("rpt.material") == "slate" ? presets::slate()
+                                                                  : presets::pseudo_rock();
+  auto& lm = std::get<0>(s.params);
+  lm.emod = c.get<double>("lm.emod");
+  lm.kratio = c.get<double>("lm.kratio");
+  lm.mu = c.get<double>("lm.mu");
+  lm.rpt = rpt;
+  s.wall_params = lm;
+  s.wall_params.mu = c.get<double>("wall.mu");
+  auto& fj = std::get<1>(s.params);
+  fj.emod = c.get<double>("fj.emod");
+  fj.kratio = c.get<double>("fj.kratio");
+  fj.sigma_c = c.get<double>("fj.sigma_c");
+  fj.coh = c.get<double>("fj.coh");
+  fj.phi_deg = c.get<double>("fj.phi_deg");
+  fj.mu = c.get<double>("fj.mu");
+  fj.g_install = c.get<double>("fj.g_install");
+  fj.rpt = rpt;
+  s.settings.density = c.get<double>("sample.density");
+  s.settings.density_scale = c.get<double>("host.density_scale");
+  s.settings.kappa = c.get<double>("host.kappa");
+  s.settings.lab_map = c.get<double>("host.lab_map");
+  s.settings.local_damping = c.get<double>("host.damping");
+  s.settings.dt_safety = c.get<double>("host.dt_safety");
+}
+
+/// Lateral faces under a light servo: near-free faces whose walls still follow the sample,
+/// so the lateral strain (and nu) is measured from their positions.
+void lateral_servo(engine::stage<sim_t>& st, const engine::box<Dim>& b, double conf) {
+  for (int f = 0; f < 2; ++f) {
+    engine::axis_setting a;
+    a.group = b.group[f];
+    a.axis = 0;
+    a.target = conf;
+    a.v_max = 1.0;
+    st.axes.push_back(a);
+  }
+}
+
+void add_columns(engine::recorder<sim_t>& rec, const engine::box<Dim>& b) {
+  rec.add("axial_strain", [&b](const sim_t& x) { return b.strain(x, 1); });
+  rec.add("axial_stress_Pa", [&b](const sim_t& x) { return b.stress(x, face_top); });
+  rec.add("lateral_strain", [&b](const sim_t& x) { return b.strain(x, 0); });
+  rec.add("lateral_stress_Pa", [&b](const sim_t& x) { return b.axis_stress(x, 0); });
+  rec.add("cracks_total", [](const sim_t& x) {
+    return static_cast<double>(x.cracks_tension + x.cracks_shear);
+  });
+}
+
+/// Least-squares slope of y on x.
+double slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  if (x.size() < 2) return std::nan("");
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    sxy += x[i] * y[i];
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+struct short_term_result {
+  double sigma_peak = 0.0, eps_peak = 0.0, E = 0.0, nu = 0.0, ru_at_peak = 0.0;
+  std::uint64_t steps = 0;
+  double wall_s = 0.0;
+  bool ran = false;
+};
+
+/// The short-term test on a copy of the installed sample (issue 5 item 2).
+short_term_result short_term(sim_t s, engine::box<Dim> b, const io::config& cfg,
+                             const std::filesystem::path& dir, io::progress& prog) {
+  const auto w0 = std::chrono::steady_clock::now();
+  // A lab strength test lasts minutes, not the hours a creep kappa would map it to.
+  s.settings.kappa = cfg.get<double>("short.kappa");
+  s.prepare();
+  short_term_result r;
+  r.ran = true;
+  io::output_layout out(dir);
+  engine::recorder<sim_t> rec;
+  add_columns(rec, b);
+  rec.open(out);
+  rec.row(s);
+  std::vector<double> eps, sig, lat;
+  double peak = 0.0, eps_at_peak = 0.0, ru_at_peak = 0.0;
+  const double drop = cfg.get<double>("short.post_peak_drop");
+  const double max_strain = cfg.get<double>("short.max_strain");
+  engine::protocol<sim_t> pr;
+  engine::stage<sim_t> st;
+  st.name = "short-term";
+  st.axes.push_back({b.group[face_top], 1, engine::drive::velocity,
+                     -cfg.get<double>("short.platen_velocity")});
+  st.axes.push_back({b.group[face_bottom], 1, engine::drive::fixed});
+  lateral_servo(st, b, cfg.get<double>("short.confinement"));
+  st.on_step = [&b](sim_t& x, double) { b.update_areas(x); };
+  st.check_every = 20;
+  st.until = [&](sim_t& x) {
+    const double e = b.strain(x, 1), q = b.stress(x, face_top);
+    if (q > peak) {
+      peak = q;
+      eps_at_peak = e;
+      ru_at_peak = x.unbalanced_ratio();
+    }
+    return (e > eps_at_peak && q < (1.0 - drop) * peak && peak > 0.0) || e > max_strain;
+  };
+  pr.stages.push_back(st);
+  const auto every = static_cast<std::uint64_t>(cfg.get<std::int64_t>("short.record_every"));
+  while (!pr.done()) {
+    const bool ended = pr.advance(s);
+    if (ended || s.step_count % every == 0) {
+      rec.row(s);
+      eps.push_back(b.strain(s, 1));
+      sig.push_back(b.stress(s, face_top));
+      lat.push_back(b.strain(s, 0));
+      prog.update({.stage = "short-term", .fraction = std::min(1.0, eps.back() / max_strain),
+                   .strain = eps.back(),
+                   .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
+                   .step = static_cast<std::int64_t>(s.step_count)});
+    }
+  }
+  rec.snapshot(s);
+  r.sigma_peak = peak;
+  r.eps_peak = eps_at_peak;
+  r.ru_at_peak = ru_at_peak;
+  // Moduli from the pre-peak rows between fit_lo and fit_hi of sigma_peak.
+  std::vector<double> fe, fs, fl;
+  const double lo = cfg.get<double>("short.fit_lo") * peak, hi = cfg.get<double>("short.fit_hi") * peak;
+  for (std::size_t i = 0; i < eps.size() && eps[i] <= eps_at_peak; ++i)
+    if (sig[i] >= lo && sig[i] <= hi) {
+      fe.push_back(eps[i]);
+      fs.push_back(sig[i]);
+      fl.push_back(lat[i]);
+    }
+  r.E = slope(fe, fs);
+  r.nu = -slope(fe, fl);  // lateral strain is compression positive: expansion < 0
+  r.steps = s.step_count;
+  {
+    io::plot_spec f;
+    f.csv = out.history_csv;
+    f.png = out.plots_dir / "stress_strain.png";
+    f.x_column = "axial_strain";
+    f.x_label = "axial strain [%]";
+    f.x_scale = 100.0;
+    f.y.push_back({"axial_stress_Pa", "axial stress"});
+    f.y_label = "stress [MPa]";
+    f.y_scale = 1e-6;
+    char title[96];
+    std::snprintf(title, sizeof title, "short-term test: sigma_peak %.1f MPa at %.3f %%", peak * 1e-6,
+                  eps_at_peak * 100.0);
+    f.title = title;
+    io::plot_png(f);
+  }
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  return r;
+}
+
+int run(const io::config& cfg, const io::cli_options& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  sim_t s;
+  configure(s, cfg);
+  io::output_layout out(opt.out_dir);
+  io::write_text_file(out.config_toml, cfg.to_toml());
+  io::progress prog(io::progress::options{.quiet = opt.quiet});
+
+  engine::box<Dim> b;
+  engine::genesis_spec<Dim> g;
+  g.size = vec<Dim>(cfg.get<double>("sample.width"), cfg.get<double>("sample.height"));
+  g.r_min = cfg.get<double>("sample.r_min");
+  g.r_max = cfg.get<double>("sample.r_max");
+  g.porosity = cfg.get<double>("sample.porosity");
+  g.seed = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.seed"));
+  g.sigma0 = cfg.get<double>("sample.sigma0");
+  g.grow_steps = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.grow_steps"));
+  g.settle_max = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.settle_max"));
+  // The expansion leaves tens of MPa in the box; the walls must be free to relieve it
+  // before the bonds are installed (else the sample is bonded under a locked-in stress).
+  g.servo_v_max = cfg.get<double>("sample.servo_v_max");
+  prog.update({.stage = "genesis", .step = 0});
+  // Genesis is preparation: its RPT clock must not depend on the creep kappa, so that runs
+  // differing only in host.kappa start from the same bonded sample (kappa convergence).
+  s.settings.kappa = cfg.get<double>("sample.kappa");
+  const auto gr = engine::radius_expansion(s, g, b);
+  engine::install_spec in;
+  in.gap = cfg.get<double>("fj.g_install");
+  in.lm_fraction = cfg.get<double>("hybrid.lm_fraction");
+  in.seed = static_cast<std::uint64_t>(cfg.get<std::int64_t>("hybrid.seed"));
+  in.phi_bonded = cfg.get<double>("hybrid.phi_bonded");
+  in.phi_gapped = cfg.get<double>("hybrid.phi_gapped");
+  in.sigma_c_sd = cfg.get<double>("fj.sigma_c_sd");
+  in.coh_sd = cfg.get<double>("fj.coh_sd");
+  const auto ir = engine::install_hybrid<1>(s, in);
+  s.compute_forces();
+  b.size0 = b.size(s);  // strains of the tests are measured from the installed sample
+  // The clocks of the tests start here: genesis is sample preparation, not lab time.
+  s.t_mech = 0.0;
+  s.t_rpt = 0.0;
+  s.settings.kappa = cfg.get<double>("host.kappa");
+  s.prepare();
+  const double genesis_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  prog.message("genesis: " + std::to_string(gr.grains) + " grains, porosity " +
+               io::format_double(gr.porosity) + ", " + std::to_string(ir.candidates) +
+               " contacts installed (" + std::to_string(ir.lm) + " LM), dt " +
+               io::format_double(s.dt) + " s");
+
+  // Short-term test on a copy, so the creep stages start from the same installed sample.
+  short_term_result st;
+  if (cfg.get<bool>("short.run")) {
+    st = short_term(s, b, cfg, out.root / "short_term", prog);
+    prog.message("short-term: sigma_peak " + io::format_double(st.sigma_peak * 1e-6) + " MPa at " +
+                 io::format_double(st.eps_peak * 100) + " %, E " + io::format_double(st.E * 1e-9) +
+                 " GPa, nu " + io::format_double(st.nu));
+  } else {
+    st.sigma_peak = cfg.get<double>("creep.peak_override");
+    st.eps_peak = cfg.get<double>("creep.peak_strain_override");
+    if (!(st.sigma_peak > 0.0))
+      throw io::config_error("creep.peak_override", "config",
+                             "creep.peak_override must be > 0 when short.run = false");
+  }
+
+  // Creep stages (physics.md 5.6 steps 3-4).
+  const auto ratios = cfg.get<std::vector<double>>("creep.ratios");
+  const double stage_s = cfg.get<double>("creep.stage_lab_h") * 3600.0;
+  const double conf = cfg.get<double>("creep.confinement");
+  const double fail_strain = cfg.get<double>("creep.fail_strain_factor") * st.eps_peak;
+  const double fail_ratio = cfg.get<double>("creep.fail_stress_ratio");
+  const double fail_share = cfg.get<double>("creep.fail_stress_share");
+  const auto extend = cfg.get<std::int64_t>("creep.last_stage_extend");
+  bool failed = false;
+  std::string fail_reason;
+  double fail_t_lab_h = std::nan("");
+  std::uint64_t low_stress_steps = 0;
+  bool held = false;  // the stage stress has been reached once (servo criterion from then on)
+  // Steps of a hold (1.6.8: steps = t_RPT / (kappa dt)), for the servo criterion.
+  const double stage_steps = stage_s / s.settings.lab_map / (s.settings.kappa * s.dt);
+  double target_now = 0.0;
+  int stage_now = 0;
+
+  engine::recorder<sim_t> rec;
+  rec.add("stage", [&stage_now](const sim_t&) { return static_cast<double>(stage_now); });
+  add_columns(rec, b);
+  rec.add("stress_target_Pa", [&target_now](const sim_t&) { return target_now; });
+  rec.add("failed", [&failed](const sim_t&) { return failed ? 1.0 : 0.0; });
+  rec.open(out);
+  rec.row(s);
+  rec.snapshot(s);
+
+  // Each stage is a load step (a servo ramp over creep.ramp_steps at the small kappa
+  // creep.ramp_kappa: the lab applies a load step in about a minute, and the ramp must stay
+  // quasi-static) and a hold of creep.stage_lab_h at host.kappa (physics.md 5.6 steps 3-4).
+  const double kappa_hold = s.settings.kappa, kappa_ramp = cfg.get<double>("creep.ramp_kappa");
+  const auto ramp_steps = static_cast<std::uint64_t>(cfg.get<std::int64_t>("creep.ramp_steps"));
+  engine::protocol<sim_t> pr;
+  for (std::size_t k = 0; k < ratios.size(); ++k) {
+    const double ext = k + 1 == ratios.size() ? static_cast<double>(extend) : 1.0;
+    const double tgt = ratios[k] * st.sigma_peak;
+    engine::stage<sim_t> l;
+    l.name = "load " + std::to_string(k + 1) + "/" + std::to_string(ratios.size());
+    l.steps = ramp_steps;
+    engine::axis_setting top{b.group[face_top], 1};
+    top.target = tgt;
+    top.ramp_fraction = 0.8;  // then hold the target for the last fifth of the load step
+    top.v_max = cfg.get<double>("creep.servo_v_max");
+    l.axes.push_back(top);
+    l.axes.push_back({b.group[face_bottom], 1, engine::drive::fixed});
+    lateral_servo(l, b, conf);
+    l.on_start = [&, tgt, k, kappa_ramp](sim_t& x) {
+      target_now = tgt;
+      stage_now = static_cast<int>(k);
+      x.settings.kappa = kappa_ramp;
+      x.prepare();
+    };
+    l.on_step = [&b](sim_t& x, double) { b.update_areas(x); };
+    pr.stages.push_back(l);
+
+    engine::stage<sim_t> c = l;
+    c.name = "creep " + std::to_string(k + 1) + "/" + std::to_string(ratios.size());
+    c.steps = 0;
+    c.duration_lab = stage_s * ext;
+    c.axes[0].ramp_fraction = 0.0;
+    c.on_start = [&, kappa_hold](sim_t& x) {
+      x.settings.kappa = kappa_hold;
+      x.prepare();
+      low_stress_steps = 0;
+      held = false;
+    };
+    c.check_every = 50;
+    c.until = [&, tgt, ext](sim_t& x) {
+      const double e = b.strain(x, 1), q = b.stress(x, face_top);
+      if (q >= fail_ratio * tgt) held = true;
+      else if (held) low_stress_steps += 50;
+      if (e > fail_strain) fail_reason = "strain > " + io::format_double(fail_strain);
+      else if (static_cast<double>(low_stress_steps) > fail_share * stage_steps * ext)
+        fail_reason = "servo cannot hold the stage stress";
+      if (fail_reason.empty()) return false;
+      failed = true;
+      fail_t_lab_h = x.t_lab() / 3600.0;
+      return true;
+    };
+    pr.stages.push_back(c);
+  }
+
+  struct stage_record {
+    double t0, t_ramp, t_end;
+    std::uint64_t steps0, cracks0;
+  };
+  std::vector<stage_record> sr;
+  std::vector<ucmct::sample_row> rows;
+  std::vector<double> marks;
+  const auto every = static_cast<std::uint64_t>(cfg.get<std::int64_t>("output.record_every"));
+  const auto creep_w0 = std::chrono::steady_clock::now();
+  while (!pr.done() && !failed) {
+    const bool loading = pr.index % 2 == 0;
+    if (!pr.started && loading) {
+      const double t0 = s.t_lab() / 3600.0;
+      sr.push_back({t0, t0, 0.0, s.step_count, s.cracks_tension + s.cracks_shear});
+      marks.push_back(t0);
+    }
+    const bool ended = pr.advance(s);
+    if (ended && loading) sr.back().t_ramp = s.t_lab() / 3600.0;
+    if (ended || s.step_count % every == 0) {
+      rec.row(s);
+      rows.push_back({s.t_lab() / 3600.0, b.strain(s, 1)});
+      prog.update({.stage = pr.done() ? "done" : pr.stages[ended ? pr.index - 1 : pr.index].name,
+                   .fraction = ended ? 1.0 : pr.fraction(s), .strain = b.strain(s, 1),
+                   .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
+                   .step = static_cast<std::int64_t>(s.step_count)});
+    }
+    if (ended && !loading) {
+      sr.back().t_end = s.t_lab() / 3600.0;
+      rec.snapshot(s);  // stage end (or failure)
+    }
+  }
+  prog.finish({.stage = "done", .fraction = 1.0, .strain = b.strain(s, 1),
+               .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
+               .step = static_cast<std::int64_t>(s.step_count)});
+  const double creep_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - creep_w0).count();
+
+  // Per-stage numbers and the smoothed rate history.
+  nlohmann::json stages = nlohmann::json::array();
+  std::vector<std::vector<double>> rate_rows;
+  for (std::size_t k = 0; k < sr.size(); ++k) {
+    const auto& r = sr[k];
+    std::vector<ucmct::sample_row> mine;
+    for (const auto& p : rows)
+      if (p.t >= r.t0 - 1e-12 && p.t <= r.t_end + 1e-12) mine.push_back(p);
+    const auto n = ucmct::stage_summary(mine, r.t0, r.t_ramp, r.t_end);
+    for (const auto& p : ucmct::smoothed_rate(mine, r.t_ramp, r.t_end, 0.05 * (r.t_end - r.t_ramp)))
+      rate_rows.push_back({static_cast<double>(k), p.t, p.strain});
+    const bool last = k + 1 == sr.size();
+    const std::uint64_t cracks_end = last ? s.cracks_tension + s.cracks_shear : sr[k + 1].cracks0;
+    stages.push_back({{"stage", k},
+                      {"stress_ratio", ratios[k]},
+                      {"stress_Pa", ratios[k] * st.sigma_peak},
+                      {"t_lab_start_h", r.t0},
+                      {"duration_lab_h", r.t_end - r.t0},
+                      {"instantaneous_strain", n.instantaneous_strain},
+                      {"creep_strain", n.creep_strain},
+                      {"min_strain_rate_per_h", n.min_rate_per_h},
+                      {"t_min_rate_h", n.t_min_rate_h},
+                      {"cracks", cracks_end - r.cracks0},
+                      {"steps", (last ? s.step_count : sr[k + 1].steps0) - r.steps0},
+                      {"failed", last && failed}});
+  }
+  {  // the same numbers as a table, for scripts (scripts/*.sh)
+    io::history_writer sw(out.root / "stages.csv",
+                          {"stage", "stress_ratio", "stress_Pa", "duration_lab_h", "instantaneous_strain",
+                           "creep_strain", "min_strain_rate_per_h", "cracks", "failed"});
+    for (const auto& x : stages)
+      sw.row({x["stage"].get<double>(), x["stress_ratio"].get<double>(), x["stress_Pa"].get<double>(),
+              x["duration_lab_h"].get<double>(), x["instantaneous_strain"].get<double>(),
+              x["creep_strain"].get<double>(), x["min_strain_rate_per_h"].get<double>(),
+              x["cracks"].get<double>(), x["failed"].get<bool>() ? 1.0 : 0.0});
+  }
+  io::history_writer rw(out.root / "creep_rate.csv", {"stage", "t_lab_h", "strain_rate_per_h"});
+  for (const auto& v : rate_rows) rw.row(v);
+
+  // Plots (issue 5 item 5).
+  rec.plot("axial_strain_vs_lab_time.png", "t_lab_h", "t_lab [h]", {{"axial_strain", "axial"},
+           {"lateral_strain", "lateral"}}, "strain [%]", marks, 100.0);
+  rec.plot("cracks_vs_lab_time.png", "t_lab_h", "t_lab [h]",
+           {{"cracks_tension", "tension"}, {"cracks_shear", "shear"}, {"cracks_total", "total"}},
+           "cracks [-]", marks);
+  rec.plot("axial_stress_vs_lab_time.png", "t_lab_h", "t_lab [h]",
+           {{"axial_stress_Pa", "axial"}, {"stress_target_Pa", "target"}}, "stress [MPa]", marks, 1e-6);
+  rec.plot("unbalanced_ratio.png", "t_lab_h", "t_lab [h]", {{"unbalanced_ratio", "R_u"}}, "R_u [-]",
+           marks, 1.0, true);
+  {
+    io::plot_spec f;
+    f.csv = out.root / "creep_rate.csv";
+    f.png = out.plots_dir / "strain_rate_vs_lab_time.png";
+    f.x_column = "t_lab_h";
+    f.x_label = "t_lab [h]";
+    f.y.push_back({"strain_rate_per_h", "smoothed axial strain rate"});
+    f.y_label = "axial strain rate [1/h]";
+    f.log_y = true;
+    f.vlines = marks;
+    io::plot_png(f);
+  }
+
+  nlohmann::json j;
+  j["case"] = "ucmct";
+  j["dim"] = Dim;
+  j["grains"] = s.P.size();
+  j["genesis"] = {{"porosity", gr.porosity}, {"steps", gr.steps}, {"static", gr.static_reached},
+                  {"stress_error", gr.stress_error},
+                  {"wall_time_s", genesis_wall}};
+  j["installation"] = {{"candidates", ir.candidates}, {"lm", ir.lm}, {"bonded", ir.bonded},
+                       {"slit", ir.slit}, {"gapped", ir.gapped}};
+  j["short_term"] = {{"ran", st.ran},
+                     {"sigma_peak_Pa", st.sigma_peak},
+                     {"strain_at_peak", st.eps_peak},
+                     {"young_modulus_Pa", st.E},
+                     {"poisson_ratio", st.nu},
+                     {"unbalanced_ratio_at_peak", st.ru_at_peak},
+                     {"steps", st.steps},
+                     {"wall_time_s", st.wall_s}};
+  j["time_map"] = {{"kappa", kappa_hold},
+                   {"kappa_ramp", kappa_ramp},
+                   {"kappa_short_term", cfg.get<double>("short.kappa")},
+                   {"lab_map_t_lab_over_t_rpt", s.settings.lab_map},
+                   {"t_rpt_per_stage_s", stage_s / s.settings.lab_map},
+                   {"dt_s", s.dt}};
+  j["stages"] = stages;
+  j["failed"] = failed;
+  j["failure_reason"] = fail_reason;
+  j["failure_t_lab_h"] = failed ? nlohmann::json(fail_t_lab_h) : nlohmann::json(nullptr);
+  j["failure_stage"] = failed ? nlohmann::json(sr.size() - 1) : nlohmann::json(nullptr);
+  j["steps"] = s.step_count;
+  j["cracks_tension"] = s.cracks_tension;
+  j["cracks_shear"] = s.cracks_shear;
+  j["creep_wall_time_s"] = creep_wall;
+  j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  j["threads"] = omp_get_max_threads();
+  j["config"] = io::to_json(cfg);
+  io::write_summary(out.summary_json, j);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto schema = ucmct::make_schema();
+  const auto cl = io::parse_cli(argc, argv,
+                                {.program = "rptdem_ucmct",
+                                 .description = "UCMCT on slate (physics.md 6(a)): genesis, "
+                                                "short-term test, multistage creep to failure.",
+                                 .default_out = "out/ucmct",
+                                 .keys = &schema});
+  if (cl.should_exit) {
+    (cl.exit_code ? std::cerr : std::cout) << cl.message;
+    return cl.exit_code;
+  }
+  try {
+    const io::config cfg = io::config::resolve(schema, cl.options.sources());
+    omp_set_num_threads(cl.options.threads > 0
+                            ? cl.options.threads
+                            : static_cast<int>(cfg.get<std::int64_t>("output.threads_hint")));
+    return run(cfg, cl.options);
+  } catch (const std::exception& e) {
+    std::cerr << "rptdem_ucmct: " << e.what() << "\n";
+    return 1;
+  }
+}

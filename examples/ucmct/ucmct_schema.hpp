@@ -1,0 +1,82 @@
+// ucmct_schema.hpp: the config keys of rptdem_ucmct, the uniaxial compression multistage
+// creep test on slate (physics.md 6(a), 5.6, issue 5). Every key has a unit and a check;
+// the defaults are the `default` preset (2D, 50 mm x 100 mm, about 10,000 grains), and
+// ucmct.toml repeats them with the `quick` preset. Stage stresses are fractions of the
+// sigma_peak this run measures in its own short-term test, never absolute numbers.
+#pragma once
+
+#include "io/config.hpp"
+
+namespace ucmct {
+
+inline rptdem::io::schema make_schema() {
+  using namespace rptdem::io::checks;
+  rptdem::io::schema s;
+  // Specimen and genesis (physics.md 6(a), 5.6 step 1).
+  s.real("sample.width", 0.05, "m", "specimen width (x)", positive());
+  s.real("sample.height", 0.10, "m", "specimen height (y, the loading axis)", positive());
+  s.real("sample.r_min", 2.5e-4, "m", "smallest grain radius", positive());
+  s.real("sample.r_max", 4.15e-4, "m", "largest grain radius", positive());
+  s.real("sample.porosity", 0.16, "-", "target porosity of the radius expansion", in_range(0.05, 0.9));
+  s.real("sample.density", 2750.0, "kg/m^3", "grain density", positive());
+  s.integer("sample.seed", 1, "-", "seed of the grain placement", non_negative());
+  s.real("sample.sigma0", 1e5, "Pa", "isotropic stress of equilibration before installation", positive());
+  s.integer("sample.grow_steps", 3000, "-", "steps of the radius expansion", positive());
+  s.real("sample.kappa", 1.0, "-", "RPT time scale during genesis (preparation, not creep)", positive());
+  s.real("sample.servo_v_max", 1.0, "m/s", "wall servo speed limit of the genesis equilibration", positive());
+  s.integer("sample.settle_max", 40000, "-", "step limit of each genesis equilibration", positive());
+  // Contact laws (physics.md 2, 3, 4).
+  s.real("lm.emod", 52e9, "Pa", "LM effective modulus E*", positive());
+  s.real("lm.kratio", 2.0, "-", "LM stiffness ratio kn/ks", positive());
+  s.real("lm.mu", 0.6, "-", "LM Coulomb friction coefficient", non_negative());
+  s.real("wall.mu", 0.0, "-", "platen / side wall friction coefficient", non_negative());
+  s.real("fj.emod", 52e9, "Pa", "FJ effective modulus E*", positive());
+  s.real("fj.kratio", 2.0, "-", "FJ stiffness ratio", positive());
+  s.real("fj.sigma_c", 36.2e6, "Pa", "FJ mean tensile strength", non_negative());
+  s.real("fj.sigma_c_sd", 7.24e6, "Pa", "FJ tensile strength standard deviation", non_negative());
+  s.real("fj.coh", 87e6, "Pa", "FJ mean cohesion", non_negative());
+  s.real("fj.coh_sd", 17.4e6, "Pa", "FJ cohesion standard deviation", non_negative());
+  s.real("fj.phi_deg", 30.0, "deg", "FJ local friction angle", in_range(0.0, 89.9));
+  s.real("fj.mu", 0.6, "-", "FJ friction coefficient of unbonded elements", non_negative());
+  s.real("fj.g_install", 5e-5, "m", "installation gap g_i", non_negative());
+  s.real("hybrid.lm_fraction", 0.1, "-", "LM fraction r_LM of the installed contacts", in_range(0.0, 1.0));
+  s.integer("hybrid.seed", 1, "-", "seed of the law assignment and strength draws", non_negative());
+  s.real("hybrid.phi_bonded", 0.9, "-", "bonded share of the FJ interfaces", in_range(0.0, 1.0));
+  s.real("hybrid.phi_gapped", 0.0, "-", "gapped share of the FJ interfaces", in_range(0.0, 1.0));
+  s.string("rpt.material", "slate", "RPT parameter set (paper Table 1)", one_of({"slate", "pseudo_rock"}));
+  // Host and clocks (physics.md 1.6.5, 1.6.8, 5.2, 5.3).
+  s.real("host.kappa", 1e4, "-", "RPT time scale dt_RPT / dt_DEM (numerical acceleration)", positive());
+  s.real("host.lab_map", 14400.0, "-", "calibrated t_lab / t_RPT (24 h <-> 6 s, docs/ucmct.md)", positive());
+  s.real("host.damping", 0.7, "-", "PFC local damping", in_range(0.0, 1.0));
+  s.real("host.dt_safety", 0.8, "-", "time step safety factor", in_range(1e-3, 1.0));
+  s.real("host.density_scale", 1.0, "-", "mass scaling for quasi-static runs", positive());
+  // Short-term test: constant platen velocity (issue 5 item 2).
+  s.boolean("short.run", true, "run the short-term test (else creep.peak_override gives sigma_peak)");
+  s.real("short.platen_velocity", 0.25, "m/s", "top platen velocity of the short-term test", positive());
+  s.real("short.kappa", 1.0, "-", "RPT time scale of the short-term test (lasts seconds of lab time)", positive());
+  s.real("short.confinement", 1e5, "Pa", "lateral servo stress (near-free faces)", non_negative());
+  s.real("short.post_peak_drop", 0.15, "-", "end the test when stress falls this share below the peak", in_range(0.01, 0.99));
+  s.real("short.max_strain", 0.02, "-", "end the test at this axial strain", positive());
+  s.real("short.fit_lo", 0.1, "-", "lower bound of the modulus fit, share of sigma_peak", in_range(0.0, 1.0));
+  s.real("short.fit_hi", 0.5, "-", "upper bound of the modulus fit, share of sigma_peak", in_range(0.0, 1.0));
+  s.integer("short.record_every", 100, "-", "history row interval of the short-term test [steps]", positive());
+  // Creep stages (physics.md 5.6; issue 5 item 4).
+  s.real_array("creep.ratios", {0.5, 0.6, 0.7, 0.8, 0.9}, "-", "stage stress / sigma_peak", positive());
+  s.real("creep.stage_lab_h", 24.0, "h", "lab duration of each stage", positive());
+  s.integer("creep.ramp_steps", 4000, "-", "steps of each load step (servo ramp to the stage stress)", positive());
+  s.real("creep.ramp_kappa", 100.0, "-", "RPT time scale during load steps (a load step lasts about a lab minute)", positive());
+  s.real("creep.servo_v_max", 2.0, "m/s", "platen servo speed limit", positive());
+  s.real("creep.confinement", 1e5, "Pa", "lateral servo stress during creep", non_negative());
+  s.real("creep.peak_override", 0.0, "Pa", "> 0: sigma_peak used when short.run is false", non_negative());
+  s.real("creep.peak_strain_override", 0.003, "-", "peak strain used when short.run is false", positive());
+  s.real("creep.fail_strain_factor", 2.0, "-", "failure when strain > factor x peak strain (5.6 4(iii))", positive());
+  s.real("creep.fail_stress_ratio", 0.9, "-", "servo failure: stress below this share of target ...", in_range(0.0, 1.0));
+  s.real("creep.fail_stress_share", 0.002, "-", "... for more than this share of the stage (5.4)", in_range(0.0, 1.0));
+  s.integer("creep.last_stage_extend", 1, "-", "lab duration factor of the last stage (1 = same as others)", positive());
+  // Output.
+  s.integer("output.record_every", 100, "-", "history row interval of the creep stages [steps]", positive());
+  s.integer("output.threads_hint", 1, "-", "threads when --threads is not given (1: fastest on a shared machine)", positive());
+  return s;
+}
+
+}  // namespace ucmct

@@ -1,0 +1,24 @@
+# The paper's cases end to end (label `case`), once their executables exist.
+if(TARGET rptdem_ucmct AND TARGET rptdem_creep_signature)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(rptdem_case_tests main.cpp test_ucmct.cpp)
+  target_include_directories(rptdem_case_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/ucmct)
+  target_link_libraries(rptdem_case_tests PRIVATE nlohmann_json::nlohmann_json doctest::doctest
+                        rptdem_project_options)
+  target_compile_definitions(rptdem_case_tests PRIVATE
+    UCMCT_EXE="$<TARGET_FILE:rptdem_ucmct>"
+    UCMCT_TOML="${PROJECT_SOURCE_DIR}/examples/ucmct/ucmct.toml"
+    CHECKER_EXE="$<TARGET_FILE:rptdem_creep_signature>"
+    CASE_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+  add_dependencies(rptdem_case_tests rptdem_ucmct rptdem_creep_signature)
+  # Fast checks of the per-stage numbers against closed forms.
+  add_test(NAME ucmct_stage_stats COMMAND rptdem_case_tests --test-suite=ucmct_stats)
+  # The quick preset: short-term test, two creep stages, failure, signatures (< 5 min, 2 cores).
+  add_test(NAME ucmct_quick COMMAND rptdem_case_tests --test-suite=ucmct_quick)
+  set_tests_properties(ucmct_stage_stats PROPERTIES LABELS case TIMEOUT 60)
+  if(RPTDEM_SANITIZE)  # ASan + UBSan make the engine several times slower
+    set_tests_properties(ucmct_quick PROPERTIES LABELS case TIMEOUT 1200)
+  else()
+    set_tests_properties(ucmct_quick PROPERTIES LABELS case TIMEOUT 300)
+  endif()
+endif()
