@@ -44,7 +44,8 @@ inline rpt_params rpt(const eyring_params& e, dimensionless time_scale = 1.0 * s
   return make_rpt(e, time_scale.value());
 }
 
-/// Linear-model parameters from stiffnesses and a friction coefficient (validated).
+/// Linear-model parameters from stiffnesses and a friction coefficient; set `rpt`, then
+/// call validate().
 template <class Law>
 typename Law::params linear(stiffness kn, stiffness ks, dimensionless mu) {
   typename Law::params p;
@@ -54,7 +55,8 @@ typename Law::params linear(stiffness kn, stiffness ks, dimensionless mu) {
   return p;
 }
 
-/// Linear-model parameters by the deformability method: E* and kappa* (validated later).
+/// Linear-model parameters by the deformability method (E*, kappa*); set `rpt`, then
+/// call validate().
 template <class Law>
 typename Law::params linear_deformable(pressure emod, dimensionless kratio, dimensionless mu) {
   typename Law::params p;
