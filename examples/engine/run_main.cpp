@@ -4,6 +4,7 @@
 // summary.json, config.toml, vtk/, plots/), a progress line, and checkpoint/restart.
 //   rptdem_engine_run --preset quick --out out/run --set load.stress=[3e5,5e5]
 #include "engine/box.hpp"
+#include "engine/driver_config.hpp"
 #include "engine/checkpoint.hpp"
 #include "engine/driver_schema.hpp"
 #include "engine/genesis.hpp"
@@ -36,38 +37,10 @@ template <int Dim>
 using sim_of = engine::simulation<Dim, linear_model<Dim>, fj_of<Dim>>;
 
 template <int Dim>
-void configure(sim_of<Dim>& s, const io::config& c) {
-  const auto rpt = c.get<std::string>("rpt.material") == "slate" ? presets::slate()
-                                                                  : presets::pseudo_rock();
-  auto& lm = std::get<0>(s.params);
-  lm.emod = c.get<double>("lm.emod");
-  lm.kratio = c.get<double>("lm.kratio");
-  lm.mu = c.get<double>("lm.mu");
-  lm.rpt = rpt;
-  s.wall_params = lm;
-  s.wall_params.mu = c.get<double>("wall.mu");
-  auto& fj = std::get<1>(s.params);
-  fj.emod = c.get<double>("fj.emod");
-  fj.kratio = c.get<double>("fj.kratio");
-  fj.sigma_c = c.get<double>("fj.sigma_c");
-  fj.coh = c.get<double>("fj.coh");
-  fj.phi_deg = c.get<double>("fj.phi_deg");
-  fj.mu = c.get<double>("fj.mu");
-  fj.g_install = c.get<double>("fj.g_install");
-  fj.rpt = rpt;
-  s.settings.density = c.get<double>("sample.density");
-  s.settings.density_scale = c.get<double>("host.density_scale");
-  s.settings.kappa = c.get<double>("host.kappa");
-  s.settings.lab_map = c.get<double>("host.lab_map");
-  s.settings.local_damping = c.get<double>("host.damping");
-  s.settings.dt_safety = c.get<double>("host.dt_safety");
-}
-
-template <int Dim>
 int run(const io::config& cfg, const io::cli_options& opt) {
   using Sim = sim_of<Dim>;
   Sim s;
-  configure<Dim>(s, cfg);
+  engine::configure_from(s, cfg);
   vec<Dim> size;
   size[0] = cfg.get<double>("sample.width");
   size[1] = cfg.get<double>("sample.height");

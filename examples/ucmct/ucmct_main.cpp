@@ -11,6 +11,7 @@
 #include "ucmct_schema.hpp"
 
 #include "engine/box.hpp"
+#include "engine/driver_config.hpp"
 #include "engine/genesis.hpp"
 #include "engine/install.hpp"
 #include "engine/output.hpp"
@@ -43,33 +44,6 @@ constexpr int Dim = 2;
 using sim_t = engine::simulation<Dim, linear_model<Dim>, flat_joint_model<2, 2>>;
 // Face order of engine::box: x-, x+, y-, y+.
 constexpr int face_bottom = 2, face_top = 3;
-
-void configure(sim_t& s, const io::config& c) {
-  const auto rpt = c.get<std::string>("rpt.material") == "slate" ? presets::slate()
-                                                                  : presets::pseudo_rock();
-  auto& lm = std::get<0>(s.params);
-  lm.emod = c.get<double>("lm.emod");
-  lm.kratio = c.get<double>("lm.kratio");
-  lm.mu = c.get<double>("lm.mu");
-  lm.rpt = rpt;
-  s.wall_params = lm;
-  s.wall_params.mu = c.get<double>("wall.mu");
-  auto& fj = std::get<1>(s.params);
-  fj.emod = c.get<double>("fj.emod");
-  fj.kratio = c.get<double>("fj.kratio");
-  fj.sigma_c = c.get<double>("fj.sigma_c");
-  fj.coh = c.get<double>("fj.coh");
-  fj.phi_deg = c.get<double>("fj.phi_deg");
-  fj.mu = c.get<double>("fj.mu");
-  fj.g_install = c.get<double>("fj.g_install");
-  fj.rpt = rpt;
-  s.settings.density = c.get<double>("sample.density");
-  s.settings.density_scale = c.get<double>("host.density_scale");
-  s.settings.kappa = c.get<double>("host.kappa");
-  s.settings.lab_map = c.get<double>("host.lab_map");
-  s.settings.local_damping = c.get<double>("host.damping");
-  s.settings.dt_safety = c.get<double>("host.dt_safety");
-}
 
 /// Lateral faces under a light servo: near-free faces whose walls still follow the sample,
 /// so the lateral strain (and nu) is measured from their positions.
@@ -205,7 +179,7 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, const io::config& cfg,
 int run(const io::config& cfg, const io::cli_options& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   sim_t s;
-  configure(s, cfg);
+  engine::configure_from(s, cfg);
   io::output_layout out(opt.out_dir);
   io::write_text_file(out.config_toml, cfg.to_toml());
   io::progress prog(io::progress::options{.quiet = opt.quiet});
