@@ -2,12 +2,8 @@
 // checkpointed, killed and restarted reproduces the uninterrupted run bit for bit.
 #include <doctest/doctest.h>
 
+#include "bonded_sample.hpp"
 #include "engine/checkpoint.hpp"
-#include "engine/genesis.hpp"
-#include "engine/install.hpp"
-#include "rptdem/contact/flat_joint.hpp"
-#include "rptdem/contact/linear.hpp"
-#include "rptdem/kinetics/presets.hpp"
 
 #if defined(RPTDEM_ENGINE_HAVE_IO)
 #include "io/checkpoint.hpp"
@@ -18,83 +14,13 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <optional>
 
 using namespace rptdem;
-using hyb2 = engine::simulation<2, linear_model<2>, flat_joint_model<2, 2>>;
+using test::bonded_sample;
+using test::hyb2;
+using test::loading;
 
 namespace {
-void material(hyb2& s) {
-  auto& lm = std::get<0>(s.params);
-  lm.emod = 1e9;
-  lm.kratio = 2.0;
-  lm.mu = 0.6;
-  lm.rpt = presets::slate();
-  s.wall_params = lm;
-  s.wall_params.mu = 0.0;
-  auto& fj = std::get<1>(s.params);
-  fj.emod = 1e9;
-  fj.kratio = 2.0;
-  fj.sigma_c = 1e6;
-  fj.coh = 3e6;
-  fj.phi_deg = 30.0;
-  fj.mu = 0.6;
-  fj.g_install = 2e-5;
-  fj.rpt = presets::slate();
-  s.settings.density = 2500.0;
-  s.settings.kappa = 1e6;  // strong creep, so RPT paths run too
-}
-
-// A bonded sample after genesis and installation, built once (1 thread).
-const hyb2& bonded_sample(engine::box<2>& b) {
-  static std::optional<hyb2> s;
-  static engine::box<2> bx;
-  if (!s) {
-    omp_set_num_threads(1);
-    s.emplace();
-    material(*s);
-    engine::genesis_spec<2> g;
-    g.size = vec<2>(3e-3, 3e-3);
-    g.r_min = 1e-4;
-    g.r_max = 1.5e-4;
-    g.seed = 5;
-    g.grow_steps = 2000;
-    g.sigma0 = 2e5;
-    g.settle_max = 40000;
-    engine::radius_expansion(*s, g, bx);
-    engine::install_spec in;
-    in.gap = 2e-5;
-    in.lm_fraction = 0.1;
-    in.seed = 2;
-    in.sigma_c_sd = 2e5;
-    in.coh_sd = 6e5;
-    engine::install_hybrid<1>(*s, in);
-  }
-  b = bx;
-  return *s;
-}
-
-// Compression: y+ platen at constant velocity, x faces servo-held, y- fixed.
-engine::protocol<hyb2> loading(const engine::box<2>& b, std::uint64_t steps) {
-  engine::protocol<hyb2> pr;
-  engine::stage<hyb2> st;
-  st.name = "compress";
-  st.steps = steps;
-  st.axes.push_back({b.group[3], 1, engine::drive::velocity, -0.5});
-  st.axes.push_back({b.group[2], 1, engine::drive::fixed});
-  for (int f = 0; f < 2; ++f) {
-    engine::axis_setting a;
-    a.group = b.group[f];
-    a.axis = 0;
-    a.mode = engine::drive::servo;
-    a.target = 2e5;
-    st.axes.push_back(a);
-  }
-  st.on_step = [b](hyb2& s, double) { b.update_areas(s); };
-  pr.stages.push_back(st);
-  return pr;
-}
-
 // Everything a history would record, per step, as raw doubles.
 void record(const hyb2& s, const engine::box<2>& b, std::vector<double>& h) {
   h.push_back(s.t_mech);

@@ -105,3 +105,27 @@ TEST_CASE("a confined packing under servo holds its target stress within 0.5%") 
   CHECK(worst < 5e-3);
   MESSAGE("worst face-stress deviation during the hold: " << worst);
 }
+
+TEST_CASE("region strain recovers an imposed homogeneous strain and ignores rigid motion") {
+  sim2 s = sample().s;
+  const std::vector<vec<2>> x0 = s.P.x;
+  const vec<2> c(2e-3, 2e-3);
+  // Affine field u = -eps (x - c) + t, eps symmetric, compression positive (physics.md 5.5).
+  Eigen::Matrix2d eps;
+  eps << 1.2e-3, -3.0e-4, -3.0e-4, -4.5e-4;
+  const vec<2> t(5e-6, -2e-6);
+  for (std::size_t i = 0; i < s.P.size(); ++i) s.P.x[i] = x0[i] - eps * (x0[i] - c) + t;
+  const Eigen::Matrix2d got = engine::region_strain(s, x0, c, 1.5e-3);
+  CHECK((got - eps).cwiseAbs().maxCoeff() < 1e-15);
+  // A rigid rotation (1 mrad, about any point) and a translation: symmetric part of
+  // R - I = (cos a - 1) I, i.e. 5e-7, not the rotation angle.
+  const double a = 1e-3;
+  Eigen::Matrix2d R;
+  R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  for (std::size_t i = 0; i < s.P.size(); ++i) s.P.x[i] = R * (x0[i] - c) + c + t;
+  const Eigen::Matrix2d rig = engine::region_strain(s, x0, c, 1.5e-3);
+  CHECK(std::fabs(rig(0, 1)) < 1e-15);
+  CHECK(rig(0, 0) == doctest::Approx(1.0 - std::cos(a)).epsilon(1e-6));
+  // Too few grains inside: NaN, not a singular solve.
+  CHECK(std::isnan(engine::region_strain(s, x0, c, 1e-9)(0, 0)));
+}

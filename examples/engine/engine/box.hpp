@@ -31,6 +31,14 @@ struct box {
       l[a] = s.walls[wall[2 * a + 1]].origin[a] - s.walls[wall[2 * a]].origin[a];
     return l;
   }
+  /// Centre of the box from the face positions [m].
+  template <class Sim>
+  vec<Dim> centre(const Sim& s) const {
+    vec<Dim> c;
+    for (int a = 0; a < Dim; ++a)
+      c[a] = 0.5 * (s.walls[wall[2 * a + 1]].origin[a] + s.walls[wall[2 * a]].origin[a]);
+    return c;
+  }
   /// Area of the faces normal to axis a (2D: length x 1 m) [m^2].
   template <class Sim>
   double area(const Sim& s, int a) const {

@@ -14,7 +14,7 @@
 
 namespace rptdem::engine {
 
-inline constexpr std::uint32_t checkpoint_version = 1;
+inline constexpr std::uint32_t checkpoint_version = 2;  // 2: adaptive kappa state
 
 namespace detail {
 template <class T>
@@ -89,6 +89,7 @@ void save(const Sim& s, W& w) {
   put_vecs(w, s.x_ref_); put_vecs(w, s.wall_ref_); put_vecs(w, s.cf_); put_vecs(w, s.cm1_);
   put_vecs(w, s.cm2_); w.put(s.cev_); w.put(s.cbrk_); put_vecs(w, s.wf_); put_vecs(w, s.wm_);
   w.put(s.csr_start_); w.put(s.csr_);
+  w.put(s.settings.kappa);  // dynamic once a stage adapts it (engine/kappa_adapt.hpp)
 }
 
 template <class Sim, class R>
@@ -126,18 +127,29 @@ void load(Sim& s, R& r) {
   get_vecs(r, s.x_ref_); get_vecs(r, s.wall_ref_); get_vecs(r, s.cf_); get_vecs(r, s.cm1_);
   get_vecs(r, s.cm2_); r.get(s.cev_); r.get(s.cbrk_); get_vecs(r, s.wf_); get_vecs(r, s.wm_);
   r.get(s.csr_start_); r.get(s.csr_);
+  if (r.version() >= 2) {
+    const double kappa = r.template get<double>();
+    if (kappa != s.settings.kappa) {
+      s.settings.kappa = kappa;
+      s.prepare();  // pushes the restored kappa into the laws' RPT params
+    }
+  }
 }
 
 template <class Sim, class W>
 void save(const protocol<Sim>& p, W& w) {
   w.put(p.index); w.put(p.stage_step); w.put(p.stage_t0); w.put(p.ramp_from);
   w.put(static_cast<std::uint8_t>(p.started)); w.put(static_cast<std::uint8_t>(p.static_reached));
+  w.put(p.kappa_now); w.put(p.adapt_sum); w.put(p.adapt_n); w.put(p.adapt_changes);
 }
 template <class Sim, class R>
 void load(protocol<Sim>& p, R& r) {
   r.get(p.index); r.get(p.stage_step); r.get(p.stage_t0); r.get(p.ramp_from);
   p.started = r.template get<std::uint8_t>() != 0;
   p.static_reached = r.template get<std::uint8_t>() != 0;
+  if (r.version() >= 2) {  // version 1 had no adaptive kappa: it stays off
+    r.get(p.kappa_now); r.get(p.adapt_sum); r.get(p.adapt_n); r.get(p.adapt_changes);
+  }
 }
 
 }  // namespace rptdem::engine

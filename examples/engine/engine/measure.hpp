@@ -1,11 +1,13 @@
 // engine/measure.hpp: measurements of physics.md 5.5-5.6 beyond the walls' own stresses:
 // measurement regions (circle / sphere: stress tensor sigma_ij = (1/V) sum F_c,i L_c,j over
 // contacts whose point lies inside, compression positive; porosity from exact grain-region
-// intersection volumes; coordination number), gauge particles, crack counts.
+// intersection volumes; coordination number; homogeneous strain from grain displacements),
+// gauge particles, crack counts.
 #pragma once
 
 #include "engine/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -72,6 +74,41 @@ region_result<Sim::dim> measure_region(const Sim& s, const vec<Sim::dim>& centre
   out.porosity = 1.0 - solid / vol;
   out.coordination = out.grains ? static_cast<double>(zsum) / static_cast<double>(out.grains) : 0.0;
   return out;
+}
+
+/// Homogeneous strain of a region from grain motion (physics.md 5.5: least-squares
+/// displacement gradient of the grains inside, here on displacements since a reference
+/// state rather than integrated velocities): fits u_i = G (x0_i - mean x0) + mean u over the
+/// grains whose reference centre lies within `radius` of `centre`, and returns
+/// eps = -(G + G^T) / 2, compression positive. x0[i] is grain i's reference position (same
+/// indexing: valid while no grain is removed). Unlike wall positions, this is blind to
+/// platen seating and to lightly servo-held side walls lagging the sample.
+template <class Sim>
+Eigen::Matrix<double, Sim::dim, Sim::dim> region_strain(const Sim& s, const std::vector<vec<Sim::dim>>& x0,
+                                                       const vec<Sim::dim>& centre, double radius) {
+  constexpr int Dim = Sim::dim;
+  using mat = Eigen::Matrix<double, Dim, Dim>;
+  vec<Dim> mx = vec<Dim>::Zero(), mu = vec<Dim>::Zero();
+  std::size_t n = 0;
+  const std::size_t count = std::min(x0.size(), s.P.size());
+  for (std::size_t i = 0; i < count; ++i)
+    if ((x0[i] - centre).norm() <= radius) {
+      mx += x0[i];
+      mu += s.P.x[i] - x0[i];
+      ++n;
+    }
+  if (n < static_cast<std::size_t>(Dim) + 1) return mat::Constant(std::nan(""));
+  mx /= static_cast<double>(n);
+  mu /= static_cast<double>(n);
+  mat sxx = mat::Zero(), sux = mat::Zero();
+  for (std::size_t i = 0; i < count; ++i)
+    if ((x0[i] - centre).norm() <= radius) {
+      const vec<Dim> dx = x0[i] - mx, du = s.P.x[i] - x0[i] - mu;
+      sxx += dx * dx.transpose();
+      sux += du * dx.transpose();
+    }
+  const mat g = sux * sxx.inverse();
+  return -0.5 * (g + g.transpose());
 }
 
 /// Gauge particles: tagged grains whose reference positions are kept (physics.md 5.5).

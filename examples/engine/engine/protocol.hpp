@@ -3,9 +3,11 @@
 // over a fraction of the stage and holds them, and ends after a step count, an RPT-time or
 // lab-time duration (1.6.8: steps = t_RPT / (kappa dt)), or when the assembly is static.
 // Host actions (excavation, staged release of boundary forces) run at a stage's start or
-// every step through callbacks, so the cases need no change to the engine core.
+// every step through callbacks, so the cases need no change to the engine core. A stage may
+// adapt kappa to keep the assembly quasi-static (engine/kappa_adapt.hpp).
 #pragma once
 
+#include "engine/kappa_adapt.hpp"
 #include "engine/simulation.hpp"
 
 #include <cstdint>
@@ -44,6 +46,7 @@ struct stage {
   std::function<void(Sim&)> on_start;               ///< host action at the stage start
   std::function<void(Sim&, double fraction)> on_step;  ///< host action every step
   std::function<bool(Sim&)> until;  ///< extra end condition, checked every check_every
+  kappa_adapt<Sim> adapt;           ///< adaptive kappa from the stage start (off by default)
 };
 
 /// Runs stages in order; its position is part of the checkpoint.
@@ -59,6 +62,10 @@ class protocol {
   std::vector<double> ramp_from;   ///< servo targets at the stage start, per axis setting
   bool started = false;            ///< current stage's start actions done
   bool static_reached = false;
+  double kappa_now = 0.0;          ///< adaptive stages: the kappa in force (0 = not adapting)
+  double adapt_sum = 0.0;          ///< adaptive stages: utilisation summed over the window
+  std::uint64_t adapt_n = 0;       ///< adaptive stages: samples in the window
+  std::uint64_t adapt_changes = 0; ///< adaptive stages: kappa changes in the current stage
 
   bool done() const { return index >= stages.size(); }
 
@@ -79,10 +86,12 @@ class protocol {
     if (done()) return false;
     auto& st = stages[index];
     if (!started) begin(s, st);
+    if (st.adapt.enabled()) adapt_before(s, st);
     apply_targets(s, st);
     if (st.on_step) st.on_step(s, fraction(s));
     s.step();
     ++stage_step;
+    if (st.adapt.enabled()) adapt_after(s, st);
     if (finished(s, st)) {
       ++index;
       started = false;
@@ -117,7 +126,41 @@ class protocol {
       if (a.mode == drive::servo && !(a.ramp_fraction > 0.0)) c.target = a.target;
     }
     if (st.on_start) st.on_start(s);
+    kappa_now = 0.0;
+    adapt_sum = 0.0;
+    adapt_n = 0;
+    adapt_changes = 0;
+    if (st.adapt.enabled()) {
+      st.adapt.validate();
+      kappa_now = st.adapt.clamp(s.settings.kappa);
+    }
     started = true;
+  }
+
+  void set_kappa(Sim& s) const {
+    if (s.settings.kappa == kappa_now) return;
+    s.settings.kappa = kappa_now;
+    s.prepare();
+  }
+
+  // Also re-applies the adapted kappa after a restart (settings come from the config).
+  void adapt_before(Sim& s, const stage<Sim>& st) {
+    set_kappa(s);
+    if (stage_step % st.adapt.sample_every == 0) {
+      adapt_sum += st.adapt.measure(s);
+      ++adapt_n;
+    }
+  }
+
+  void adapt_after(Sim& s, const stage<Sim>& st) {
+    if (stage_step % st.adapt.every != 0 || adapt_n == 0) return;
+    const double k = st.adapt.next(kappa_now, adapt_sum / static_cast<double>(adapt_n));
+    adapt_sum = 0.0;
+    adapt_n = 0;
+    if (k == kappa_now) return;
+    kappa_now = k;
+    ++adapt_changes;
+    set_kappa(s);
   }
 
   void apply_targets(Sim& s, const stage<Sim>& st) const {

@@ -1,0 +1,62 @@
+// engine/kappa_adapt.hpp: an adaptive RPT time scale kappa for a creep stage. physics.md 1.6.5
+// maps DEM time to RPT time by dt_RPT = kappa dt_DEM, an identity only while the assembly is
+// quasi-static; 5.6 item 5 says what to do when it is not: "R_u < 1e-3 outside tertiary creep;
+// if not, reduce kappa". A fixed kappa large enough for a slow stage makes a fast one (late
+// creep, tertiary) outrun the walls: the servo falls behind its target and the strain rate is
+// capped by the platen speed, which hides the tertiary acceleration. This controller lowers
+// kappa while a quasi-static utilisation (default R_u / 1e-3) exceeds 1 and raises it again
+// when the utilisation falls below `low`, within [kappa_min, kappa_max]. Lab time stays exact:
+// t_RPT accumulates kappa dt step by step, whatever kappa is.
+#pragma once
+
+#include "rptdem/core/parameter_error.hpp"
+
+#include <cstdint>
+#include <functional>
+
+namespace rptdem::engine {
+
+template <class Sim>
+struct kappa_adapt {
+  double kappa_max = 0.0;          ///< > 0 enables the controller; the upper bound [-]
+  double kappa_min = 1.0;          ///< lower bound [-]
+  double factor = 2.0;             ///< kappa is multiplied or divided by this per decision [-]
+  double low = 0.25;               ///< raise kappa when the mean utilisation is below this [-]
+  std::uint64_t every = 500;       ///< steps per decision (longer than a wave transit) [-]
+  std::uint64_t sample_every = 10; ///< steps between utilisation samples [-]
+  /// Quasi-static utilisation, > 1 means too fast. Empty: R_u / 1e-3 (physics.md 5.6).
+  std::function<double(const Sim&)> utilisation;
+
+  bool enabled() const { return kappa_max > 0.0; }
+
+  void validate() const {
+    check::positive("kappa_adapt.kappa_min", kappa_min, "-");
+    if (!(kappa_max >= kappa_min))
+      throw parameter_error("kappa_adapt.kappa_max", kappa_max, "-", "must be >= kappa_min");
+    if (!(factor > 1.0)) throw parameter_error("kappa_adapt.factor", factor, "-", "must be > 1");
+    check::in_range("kappa_adapt.low", low, "-", 0.0, 1.0);
+    if (every == 0) throw parameter_error("kappa_adapt.every", 0.0, "steps", "must be > 0");
+    if (sample_every == 0 || sample_every > every)
+      throw parameter_error("kappa_adapt.sample_every", static_cast<double>(sample_every), "steps",
+                            "must lie in [1, every]");
+  }
+
+  double measure(const Sim& s) const {
+    return utilisation ? utilisation(s) : s.unbalanced_ratio() / 1e-3;
+  }
+
+  /// The next kappa from the current one and the window's mean utilisation.
+  double next(double kappa, double mean_utilisation) const {
+    double k = kappa;
+    if (mean_utilisation > 1.0) k = kappa / factor;
+    else if (mean_utilisation < low) k = kappa * factor;
+    return k < kappa_min ? kappa_min : (k > kappa_max ? kappa_max : k);
+  }
+
+  /// Clamps a starting kappa into the bounds.
+  double clamp(double kappa) const {
+    return kappa < kappa_min ? kappa_min : (kappa > kappa_max ? kappa_max : kappa);
+  }
+};
+
+}  // namespace rptdem::engine

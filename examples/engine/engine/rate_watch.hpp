@@ -1,0 +1,45 @@
+// engine/rate_watch.hpp: the on-line strain rate of a creep stage and the rate criterion of
+// creep failure, physics.md 5.6 step 4(i): "strain rate > 100 x minimum stage rate and still
+// accelerating". The rate is the secant over a trailing window in lab time (physics.md 7 smooths
+// over 2 % of the stage duration), so isolated bond-break jumps do not trip it.
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <limits>
+
+namespace rptdem::engine {
+
+class rate_watch {
+ public:
+  /// window: trailing window [time unit of add()]; factor: failure when rate > factor x min.
+  rate_watch(double window, double factor) : window_(window), factor_(factor) {}
+
+  /// Adds a sample (t increasing) and returns true when the rate criterion holds.
+  bool add(double t, double strain) {
+    samples_.push_back({t, strain});
+    while (samples_.size() > 2 && samples_[1].t <= t - window_) samples_.pop_front();
+    const auto& a = samples_.front();
+    if (t - a.t < window_) return false;  // no full window yet
+    const double rate = (strain - a.strain) / (t - a.t);
+    const double previous = rate_;
+    rate_ = rate;
+    if (rate > 0.0 && rate < min_) min_ = rate;
+    return factor_ > 0.0 && min_ < std::numeric_limits<double>::infinity() &&
+           rate > factor_ * min_ && rate > previous;
+  }
+
+  double rate() const { return rate_; }          ///< last windowed rate [strain / time]
+  double min_rate() const { return min_; }       ///< smallest positive windowed rate so far
+
+ private:
+  struct sample {
+    double t, strain;
+  };
+  double window_, factor_;
+  std::deque<sample> samples_;
+  double rate_ = std::numeric_limits<double>::quiet_NaN();
+  double min_ = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace rptdem::engine
