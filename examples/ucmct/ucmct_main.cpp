@@ -14,8 +14,10 @@
 #include "engine/driver_config.hpp"
 #include "engine/genesis.hpp"
 #include "engine/install.hpp"
+#include "engine/measure.hpp"
 #include "engine/output.hpp"
 #include "engine/protocol.hpp"
+#include "engine/rate_watch.hpp"
 
 #include "io/cli.hpp"
 #include "io/files.hpp"
@@ -33,6 +35,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -84,6 +87,7 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
 
 struct short_term_result {
   double sigma_peak = 0.0, eps_peak = 0.0, E = 0.0, nu = 0.0, ru_at_peak = 0.0;
+  double nu_walls = 0.0;  ///< nu from the side-wall positions instead of the grains
   std::uint64_t steps = 0;
   double wall_s = 0.0;
   bool ran = false;
@@ -101,9 +105,17 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, const io::config& cfg,
   io::output_layout out(dir);
   engine::recorder<sim_t> rec;
   add_columns(rec, b);
+  // nu from the grains' own strain in the central region (a circle of 0.8 x the width,
+  // engine::region_strain): the side walls are held by a light servo and lag the sample.
+  const std::vector<vec<Dim>> x0 = s.P.x;
+  const vec<Dim> centre = b.centre(s);
+  const double region_r = 0.4 * std::min(b.size0.x(), b.size0.y());
+  Eigen::Matrix2d region_eps = Eigen::Matrix2d::Zero();
+  rec.add("region_axial_strain", [&region_eps](const sim_t&) { return region_eps(1, 1); });
+  rec.add("region_lateral_strain", [&region_eps](const sim_t&) { return region_eps(0, 0); });
   rec.open(out);
   rec.row(s);
-  std::vector<double> eps, sig, lat;
+  std::vector<double> eps, sig, lat, reps, rlat;
   double peak = 0.0, eps_at_peak = 0.0, ru_at_peak = 0.0;
   const double drop = cfg.get<double>("short.post_peak_drop");
   const double max_strain = cfg.get<double>("short.max_strain");
@@ -130,10 +142,13 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, const io::config& cfg,
   while (!pr.done()) {
     const bool ended = pr.advance(s);
     if (ended || s.step_count % every == 0) {
+      region_eps = engine::region_strain(s, x0, centre, region_r);
       rec.row(s);
       eps.push_back(b.strain(s, 1));
       sig.push_back(b.stress(s, face_top));
       lat.push_back(b.strain(s, 0));
+      reps.push_back(region_eps(1, 1));
+      rlat.push_back(region_eps(0, 0));
       prog.update({.stage = "short-term", .fraction = std::min(1.0, eps.back() / max_strain),
                    .strain = eps.back(),
                    .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
@@ -145,16 +160,19 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, const io::config& cfg,
   r.eps_peak = eps_at_peak;
   r.ru_at_peak = ru_at_peak;
   // Moduli from the pre-peak rows between fit_lo and fit_hi of sigma_peak.
-  std::vector<double> fe, fs, fl;
+  std::vector<double> fe, fs, fl, fre, frl;
   const double lo = cfg.get<double>("short.fit_lo") * peak, hi = cfg.get<double>("short.fit_hi") * peak;
   for (std::size_t i = 0; i < eps.size() && eps[i] <= eps_at_peak; ++i)
     if (sig[i] >= lo && sig[i] <= hi) {
       fe.push_back(eps[i]);
       fs.push_back(sig[i]);
       fl.push_back(lat[i]);
+      fre.push_back(reps[i]);
+      frl.push_back(rlat[i]);
     }
   r.E = slope(fe, fs);
-  r.nu = -slope(fe, fl);  // lateral strain is compression positive: expansion < 0
+  r.nu = -slope(fre, frl);     // lateral strain is compression positive: expansion < 0
+  r.nu_walls = -slope(fe, fl);
   r.steps = s.step_count;
   {
     io::plot_spec f;
@@ -247,6 +265,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   const double fail_strain = cfg.get<double>("creep.fail_strain_factor") * st.eps_peak;
   const double fail_ratio = cfg.get<double>("creep.fail_stress_ratio");
   const double fail_share = cfg.get<double>("creep.fail_stress_share");
+  const double fail_rate = cfg.get<double>("creep.fail_rate_factor");
   const auto extend = cfg.get<std::int64_t>("creep.last_stage_extend");
   bool failed = false;
   std::string fail_reason;
@@ -263,22 +282,42 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   add_columns(rec, b);
   rec.add("stress_target_Pa", [&target_now](const sim_t&) { return target_now; });
   rec.add("failed", [&failed](const sim_t&) { return failed ? 1.0 : 0.0; });
+  rec.add("kappa", [](const sim_t& x) { return x.settings.kappa; });
   rec.open(out);
   rec.row(s);
   rec.snapshot(s);
 
-  // Each stage is a load step (a servo ramp over creep.ramp_steps at the small kappa
-  // creep.ramp_kappa: the lab applies a load step in about a minute, and the ramp must stay
-  // quasi-static) and a hold of creep.stage_lab_h at host.kappa (physics.md 5.6 steps 3-4).
+  // Each stage is a load step (a servo ramp at the small kappa creep.ramp_kappa and a constant
+  // loading rate, creep.ramp_steps per 0.1 sigma_peak: the lab applies a load step in minutes,
+  // and the ramp must stay quasi-static) and a hold of creep.stage_lab_h. The hold adapts
+  // kappa within [creep.kappa_min, host.kappa]: down while the assembly is not quasi-static
+  // (physics.md 5.6 item 5: R_u above creep.adapt_ru, or the platen stress off its target by
+  // more than creep.adapt_servo_tol, 5.4), up again while it is well inside both limits.
   const double kappa_hold = s.settings.kappa, kappa_ramp = cfg.get<double>("creep.ramp_kappa");
   const auto ramp_steps = static_cast<std::uint64_t>(cfg.get<std::int64_t>("creep.ramp_steps"));
+  engine::kappa_adapt<sim_t> adapt;
+  adapt.kappa_max = kappa_hold;
+  adapt.kappa_min = std::min(kappa_hold, cfg.get<double>("creep.kappa_min"));
+  adapt.every = static_cast<std::uint64_t>(cfg.get<std::int64_t>("creep.adapt_every"));
+  {
+    const double ru_max = cfg.get<double>("creep.adapt_ru"), tol = cfg.get<double>("creep.adapt_servo_tol");
+    adapt.utilisation = [&b, &target_now, ru_max, tol](const sim_t& x) {
+      const double err = std::fabs(b.stress(x, face_top) - target_now) / target_now;
+      return std::max(x.unbalanced_ratio() / ru_max, err / tol);
+    };
+  }
+  // The on-line rate of the failure criterion 5.6 4(i), over 2 % of the stage (physics.md 7).
+  std::unique_ptr<engine::rate_watch> watch;
   engine::protocol<sim_t> pr;
+  double prev_target = conf;
   for (std::size_t k = 0; k < ratios.size(); ++k) {
     const double ext = k + 1 == ratios.size() ? static_cast<double>(extend) : 1.0;
     const double tgt = ratios[k] * st.sigma_peak;
     engine::stage<sim_t> l;
     l.name = "load " + std::to_string(k + 1) + "/" + std::to_string(ratios.size());
-    l.steps = ramp_steps;
+    const double tenths = std::fabs(tgt - prev_target) / (0.1 * st.sigma_peak);
+    prev_target = tgt;
+    l.steps = static_cast<std::uint64_t>(std::ceil(static_cast<double>(ramp_steps) * std::max(1.0, tenths)));
     engine::axis_setting top{b.group[face_top], 1};
     top.target = tgt;
     top.ramp_fraction = 0.8;  // then hold the target for the last fifth of the load step
@@ -300,18 +339,26 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     c.steps = 0;
     c.duration_lab = stage_s * ext;
     c.axes[0].ramp_fraction = 0.0;
-    c.on_start = [&, kappa_hold](sim_t& x) {
-      x.settings.kappa = kappa_hold;
+    c.adapt = adapt;
+    c.on_start = [&, stage_s, ext](sim_t& x) {
+      // The hold continues at the ramp's kappa and the controller raises it as far as the
+      // assembly stays quasi-static: the fastest creep of a stage is at its start.
+      x.settings.kappa = std::max(kappa_ramp, adapt.kappa_min);
       x.prepare();
       low_stress_steps = 0;
       held = false;
+      watch = std::make_unique<engine::rate_watch>(0.02 * stage_s * ext / 3600.0, fail_rate);
     };
     c.check_every = 50;
     c.until = [&, tgt, ext](sim_t& x) {
       const double e = b.strain(x, 1), q = b.stress(x, face_top);
       if (q >= fail_ratio * tgt) held = true;
       else if (held) low_stress_steps += 50;
+      const bool runaway = watch->add(x.t_lab() / 3600.0, e);
       if (e > fail_strain) fail_reason = "strain > " + io::format_double(fail_strain);
+      else if (runaway)
+        fail_reason = "strain rate " + io::format_double(watch->rate()) + " /h > " +
+                      io::format_double(fail_rate) + " x the stage minimum and rising";
       else if (static_cast<double>(low_stress_steps) > fail_share * stage_steps * ext)
         fail_reason = "servo cannot hold the stage stress";
       if (fail_reason.empty()) return false;
@@ -434,6 +481,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
                      {"strain_at_peak", st.eps_peak},
                      {"young_modulus_Pa", st.E},
                      {"poisson_ratio", st.nu},
+                     {"poisson_ratio_walls", st.nu_walls},
                      {"unbalanced_ratio_at_peak", st.ru_at_peak},
                      {"steps", st.steps},
                      {"wall_time_s", st.wall_s}};

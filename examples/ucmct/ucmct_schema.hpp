@@ -63,12 +63,17 @@ inline rptdem::io::schema make_schema() {
   // Creep stages (physics.md 5.6; issue 5 item 4).
   s.real_array("creep.ratios", {0.5, 0.6, 0.7, 0.8, 0.9}, "-", "stage stress / sigma_peak", positive());
   s.real("creep.stage_lab_h", 24.0, "h", "lab duration of each stage", positive());
-  s.integer("creep.ramp_steps", 4000, "-", "steps of each load step (servo ramp to the stage stress)", positive());
+  s.integer("creep.ramp_steps", 4000, "-", "steps of a load step per 0.1 sigma_peak of load increment (constant loading rate; at least this many)", positive());
   s.real("creep.ramp_kappa", 100.0, "-", "RPT time scale during load steps (a load step lasts about a lab minute)", positive());
   s.real("creep.servo_v_max", 2.0, "m/s", "platen servo speed limit", positive());
   s.real("creep.confinement", 1e5, "Pa", "lateral servo stress during creep", non_negative());
   s.real("creep.peak_override", 0.0, "Pa", "> 0: sigma_peak used when short.run is false", non_negative());
   s.real("creep.peak_strain_override", 0.003, "-", "peak strain used when short.run is false", positive());
+  s.real("creep.kappa_min", 100.0, "-", "lower bound of the adaptive kappa of the holds (host.kappa is the upper; equal: no adaptation)", positive());
+  s.real("creep.adapt_ru", 1e-3, "-", "quasi-static limit on R_u during holds (5.6 item 5): above it kappa is halved", positive());
+  s.real("creep.adapt_servo_tol", 0.005, "-", "quasi-static limit on the platen stress error during holds (5.4: 0.5 %)", positive());
+  s.integer("creep.adapt_every", 200, "-", "steps per adaptive-kappa decision", positive());
+  s.real("creep.fail_rate_factor", 100.0, "-", "failure when the smoothed rate > factor x the stage minimum and rising (5.6 4(i)); 0 = off", non_negative());
   s.real("creep.fail_strain_factor", 2.0, "-", "failure when strain > factor x peak strain (5.6 4(iii))", positive());
   s.real("creep.fail_stress_ratio", 0.9, "-", "servo failure: stress below this share of target ...", in_range(0.0, 1.0));
   s.real("creep.fail_stress_share", 0.002, "-", "... for more than this share of the stage (5.4)", in_range(0.0, 1.0));
