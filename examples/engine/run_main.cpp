@@ -112,25 +112,10 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     r.expect_end();
     prog.message("restarted from " + opt.restart.string() + " at step " + std::to_string(s.step_count));
   } else {
-    engine::genesis_spec<Dim> g;
-    g.size = size;
-    g.r_min = cfg.get<double>("sample.r_min");
-    g.r_max = cfg.get<double>("sample.r_max");
-    g.porosity = cfg.get<double>("sample.porosity");
-    g.seed = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.seed"));
-    g.sigma0 = cfg.get<double>("sample.sigma0");
-    g.grow_steps = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.grow_steps"));
-    g.settle_max = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.settle_max"));
+    auto g = engine::genesis_from<Dim>(cfg, size);
     prog.update({.stage = "genesis", .step = 0});
     gr = engine::radius_expansion(s, g, b);
-    engine::install_spec in;
-    in.gap = cfg.get<double>("fj.g_install");
-    in.lm_fraction = cfg.get<double>("hybrid.lm_fraction");
-    in.seed = static_cast<std::uint64_t>(cfg.get<std::int64_t>("hybrid.seed"));
-    in.phi_bonded = cfg.get<double>("hybrid.phi_bonded");
-    in.phi_gapped = cfg.get<double>("hybrid.phi_gapped");
-    in.sigma_c_sd = cfg.get<double>("fj.sigma_c_sd");
-    in.coh_sd = cfg.get<double>("fj.coh_sd");
+    const auto in = engine::install_from(cfg);
     ir = engine::install_hybrid<1>(s, in);
     s.compute_forces();
     b.size0 = b.size(s);  // strains of the loading stages are measured from here

@@ -5,12 +5,15 @@
 // the original then runs the creep stages at fractions of that measured sigma_peak, each a
 // ramp plus a hold of creep.stage_lab_h of lab time, stopping at creep failure.
 //   rptdem_ucmct --config examples/ucmct/ucmct.toml --preset quick --out out/ucmct_quick
+// A killed run resumes from its last creep checkpoint (DIR/restart.ckpt) with the same options
+// plus --restart out/ucmct_quick/restart.ckpt.
 // Outputs (docs/engine.md contract): DIR/history.csv (creep), DIR/short_term/history.csv,
 // DIR/summary.json, DIR/config.toml, DIR/creep_rate.csv, DIR/vtk/, DIR/plots/*.png.
 #include "stage_stats.hpp"
 #include "ucmct_schema.hpp"
 
 #include "engine/box.hpp"
+#include "engine/checkpoint.hpp"
 #include "engine/driver_config.hpp"
 #include "engine/genesis.hpp"
 #include "engine/install.hpp"
@@ -19,6 +22,7 @@
 #include "engine/protocol.hpp"
 #include "engine/rate_watch.hpp"
 
+#include "io/checkpoint.hpp"
 #include "io/cli.hpp"
 #include "io/files.hpp"
 #include "io/history.hpp"
@@ -37,6 +41,8 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 using namespace rptdem;
@@ -194,68 +200,165 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, const io::config& cfg,
   return r;
 }
 
+/// The start and end of a creep stage in lab time and its first step and crack count.
+struct stage_record {
+  double t0, t_ramp, t_end;
+  std::uint64_t steps0, cracks0;
+};
+
+// Checkpoint of the creep phase: kind tag, and the layout of this program's payload around
+// the engine's state (the file's host version is the engine's, which engine::load reads).
+constexpr const char* checkpoint_kind = "rptdem-ucmct2d-creep";
+constexpr std::uint32_t ucmct_payload_version = 1;
+constexpr int exit_stopped = 3;  ///< checkpoint.stop_after reached (a testing aid)
+
+std::string show(const io::value& v) {
+  return std::visit(
+      [](const auto& x) -> std::string {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, double>) return io::format_double(x);
+        else if constexpr (std::is_same_v<T, std::int64_t>) return std::to_string(x);
+        else if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::string>) return "\"" + x + "\"";
+        else {
+          std::string s = "[";
+          for (std::size_t i = 0; i < x.size(); ++i) s += (i ? ", " : "") + io::format_double(x[i]);
+          return s + "]";
+        }
+      },
+      v);
+}
+
+/// The first key whose value differs between the configuration stored in a checkpoint and
+/// this run's, as a sentence; "" if none. Values are compared, not origins, so the run's own
+/// DIR/config.toml restarts it too; checkpoint.* keys do not change results and are skipped.
+std::string config_difference(const io::config& stored, const io::config& now) {
+  for (const auto& k : now.keys().keys()) {
+    if (k.key.starts_with("checkpoint.")) continue;
+    if (stored.raw(k.key) != now.raw(k.key))
+      return "key '" + k.key + "' is " + show(stored.raw(k.key)) + " there and " +
+             show(now.raw(k.key)) + " here (from " + now.origin(k.key) + ")";
+  }
+  return "";
+}
+
 int run(const io::config& cfg, const io::cli_options& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   sim_t s;
   engine::configure_from(s, cfg);
   io::output_layout out(opt.out_dir);
-  io::write_text_file(out.config_toml, cfg.to_toml());
   io::progress prog(io::progress::options{.quiet = opt.quiet});
 
+  // Everything the creep loop and the summary need from genesis and the short-term test,
+  // and the loop's own state: fresh from the sample preparation, or from a checkpoint.
   engine::box<Dim> b;
-  engine::genesis_spec<Dim> g;
-  g.size = vec<Dim>(cfg.get<double>("sample.width"), cfg.get<double>("sample.height"));
-  g.r_min = cfg.get<double>("sample.r_min");
-  g.r_max = cfg.get<double>("sample.r_max");
-  g.porosity = cfg.get<double>("sample.porosity");
-  g.seed = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.seed"));
-  g.sigma0 = cfg.get<double>("sample.sigma0");
-  g.grow_steps = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.grow_steps"));
-  g.settle_max = static_cast<std::uint64_t>(cfg.get<std::int64_t>("sample.settle_max"));
-  // The expansion leaves tens of MPa in the box; the walls must be free to relieve it
-  // before the bonds are installed (else the sample is bonded under a locked-in stress).
-  g.servo_v_max = cfg.get<double>("sample.servo_v_max");
-  prog.update({.stage = "genesis", .step = 0});
-  // Genesis is preparation: its RPT clock must not depend on the creep kappa, so that runs
-  // differing only in host.kappa start from the same bonded sample (kappa convergence).
-  s.settings.kappa = cfg.get<double>("sample.kappa");
-  const auto gr = engine::radius_expansion(s, g, b);
-  engine::install_spec in;
-  in.gap = cfg.get<double>("fj.g_install");
-  in.lm_fraction = cfg.get<double>("hybrid.lm_fraction");
-  in.seed = static_cast<std::uint64_t>(cfg.get<std::int64_t>("hybrid.seed"));
-  in.phi_bonded = cfg.get<double>("hybrid.phi_bonded");
-  in.phi_gapped = cfg.get<double>("hybrid.phi_gapped");
-  in.sigma_c_sd = cfg.get<double>("fj.sigma_c_sd");
-  in.coh_sd = cfg.get<double>("fj.coh_sd");
-  const auto ir = engine::install_hybrid<1>(s, in);
-  s.compute_forces();
-  b.size0 = b.size(s);  // strains of the tests are measured from the installed sample
-  // The clocks of the tests start here: genesis is sample preparation, not lab time.
-  s.t_mech = 0.0;
-  s.t_rpt = 0.0;
-  s.settings.kappa = cfg.get<double>("host.kappa");
-  s.prepare();
-  const double genesis_wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  prog.message("genesis: " + std::to_string(gr.grains) + " grains, porosity " +
-               io::format_double(gr.porosity) + ", " + std::to_string(ir.candidates) +
-               " contacts installed (" + std::to_string(ir.lm) + " LM), dt " +
-               io::format_double(s.dt) + " s");
-
-  // Short-term test on a copy, so the creep stages start from the same installed sample.
+  engine::genesis_report gr;
+  engine::install_report ir;
   short_term_result st;
-  if (cfg.get<bool>("short.run")) {
-    st = short_term(s, b, cfg, out.root / "short_term", prog);
-    prog.message("short-term: sigma_peak " + io::format_double(st.sigma_peak * 1e-6) + " MPa at " +
-                 io::format_double(st.eps_peak * 100) + " %, E " + io::format_double(st.E * 1e-9) +
-                 " GPa, nu " + io::format_double(st.nu));
+  double genesis_wall = 0.0;
+  double dt0 = 0.0;  // time step at the creep start (sets the steps of a hold)
+  bool failed = false;
+  std::string fail_reason;
+  double fail_t_lab_h = std::nan("");
+  std::uint64_t low_stress_steps = 0;
+  bool held = false;  // the stage stress has been reached once (servo criterion from then on)
+  double target_now = 0.0;
+  int stage_now = 0;
+  // The on-line rate of the failure criterion 5.6 4(i), over 2 % of the stage (physics.md 7).
+  std::unique_ptr<engine::rate_watch> watch;
+  std::vector<stage_record> sr;
+  std::vector<ucmct::sample_row> rows;
+  std::vector<double> marks;
+  engine::protocol<sim_t> pr;  // its stages are built below, the same on both paths
+  std::size_t rows_at_checkpoint = 0;
+  double wall_before = 0.0, creep_wall_before = 0.0;  // wall time of the runs before a restart
+  // One list of fields for the writer and the reader, so they cannot get out of step.
+  auto sample_fields = [&](auto&& f) {
+    f(st.sigma_peak); f(st.eps_peak); f(st.E); f(st.nu); f(st.ru_at_peak); f(st.nu_walls);
+    f(st.steps); f(st.wall_s); f(st.ran);
+    f(gr.grains); f(gr.porosity); f(gr.steps); f(gr.static_reached); f(gr.stress_error);
+    f(ir.candidates); f(ir.lm); f(ir.bonded); f(ir.gapped); f(ir.slit);
+    f(genesis_wall); f(dt0);
+    for (int a = 0; a < Dim; ++a) f(b.size0[a]);
+  };
+  auto loop_fields = [&](auto&& f) {
+    f(sr); f(rows); f(marks); f(failed); f(fail_reason); f(fail_t_lab_h); f(low_stress_steps);
+    f(held); f(target_now); f(stage_now);
+  };
+
+  if (!opt.restart.empty()) {
+    // The creep phase from a checkpoint: same configuration (checked first, before any
+    // output is touched), the box without grains, then the stored state. Genesis and the
+    // short-term test are not re-run: their results are in the checkpoint.
+    const std::string file = opt.restart.string();
+    io::checkpoint_reader r(opt.restart, checkpoint_kind, engine::checkpoint_version);
+    if (r.get<std::uint32_t>() != ucmct_payload_version)
+      throw io::checkpoint_error("checkpoint '" + file + "': unknown rptdem_ucmct payload layout");
+    io::config stored(cfg.keys());
+    stored.apply_toml(r.get_string(), "checkpoint '" + file + "'");
+    if (const auto d = config_difference(stored, cfg); !d.empty())
+      throw io::checkpoint_error("checkpoint '" + file +
+                                 "' was written with another configuration: " + d +
+                                 "; restart with the run's own options (or --config DIR/config.toml)");
+    b = engine::make_box(s, vec<Dim>::Zero(),
+                         vec<Dim>(cfg.get<double>("sample.width"), cfg.get<double>("sample.height")));
+    s.prepare();
+    rows_at_checkpoint = r.get<std::uint64_t>();
+    sample_fields([&r](auto& v) { r.get(v); });
+    engine::load(s, r);
+    engine::load(pr, r);
+    loop_fields([&r](auto& v) { r.get(v); });
+    if (r.get<std::uint8_t>() != 0) {
+      watch = std::make_unique<engine::rate_watch>(0.0, 0.0);
+      watch->load(r);
+    }
+    r.get(wall_before);
+    r.get(creep_wall_before);
+    r.expect_end();
+    io::write_text_file(out.config_toml, cfg.to_toml());
+    prog.message("restarted from " + file + " at step " + std::to_string(s.step_count) + ", t_lab " +
+                 io::format_double(s.t_lab() / 3600.0) + " h");
   } else {
-    st.sigma_peak = cfg.get<double>("creep.peak_override");
-    st.eps_peak = cfg.get<double>("creep.peak_strain_override");
-    if (!(st.sigma_peak > 0.0))
-      throw io::config_error("creep.peak_override", "config",
-                             "creep.peak_override must be > 0 when short.run = false");
+    io::write_text_file(out.config_toml, cfg.to_toml());
+    auto g = engine::genesis_from<Dim>(
+        cfg, vec<Dim>(cfg.get<double>("sample.width"), cfg.get<double>("sample.height")));
+    // The expansion leaves tens of MPa in the box; the walls must be free to relieve it
+    // before the bonds are installed (else the sample is bonded under a locked-in stress).
+    g.servo_v_max = cfg.get<double>("sample.servo_v_max");
+    prog.update({.stage = "genesis", .step = 0});
+    // Genesis is preparation: its RPT clock must not depend on the creep kappa, so that runs
+    // differing only in host.kappa start from the same bonded sample (kappa convergence).
+    s.settings.kappa = cfg.get<double>("sample.kappa");
+    gr = engine::radius_expansion(s, g, b);
+    const auto in = engine::install_from(cfg);
+    ir = engine::install_hybrid<1>(s, in);
+    s.compute_forces();
+    b.size0 = b.size(s);  // strains of the tests are measured from the installed sample
+    // The clocks of the tests start here: genesis is sample preparation, not lab time.
+    s.t_mech = 0.0;
+    s.t_rpt = 0.0;
+    s.settings.kappa = cfg.get<double>("host.kappa");
+    s.prepare();
+    dt0 = s.dt;
+    genesis_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    prog.message("genesis: " + std::to_string(gr.grains) + " grains, porosity " +
+                 io::format_double(gr.porosity) + ", " + std::to_string(ir.candidates) +
+                 " contacts installed (" + std::to_string(ir.lm) + " LM), dt " +
+                 io::format_double(s.dt) + " s");
+
+    // Short-term test on a copy, so the creep stages start from the same installed sample.
+    if (cfg.get<bool>("short.run")) {
+      st = short_term(s, b, cfg, out.root / "short_term", prog);
+      prog.message("short-term: sigma_peak " + io::format_double(st.sigma_peak * 1e-6) + " MPa at " +
+                   io::format_double(st.eps_peak * 100) + " %, E " + io::format_double(st.E * 1e-9) +
+                   " GPa, nu " + io::format_double(st.nu));
+    } else {
+      st.sigma_peak = cfg.get<double>("creep.peak_override");
+      st.eps_peak = cfg.get<double>("creep.peak_strain_override");
+      if (!(st.sigma_peak > 0.0))
+        throw io::config_error("creep.peak_override", "config",
+                               "creep.peak_override must be > 0 when short.run = false");
+    }
   }
 
   // Creep stages (physics.md 5.6 steps 3-4).
@@ -267,15 +370,9 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   const double fail_share = cfg.get<double>("creep.fail_stress_share");
   const double fail_rate = cfg.get<double>("creep.fail_rate_factor");
   const auto extend = cfg.get<std::int64_t>("creep.last_stage_extend");
-  bool failed = false;
-  std::string fail_reason;
-  double fail_t_lab_h = std::nan("");
-  std::uint64_t low_stress_steps = 0;
-  bool held = false;  // the stage stress has been reached once (servo criterion from then on)
   // Steps of a hold (1.6.8: steps = t_RPT / (kappa dt)), for the servo criterion.
-  const double stage_steps = stage_s / s.settings.lab_map / (s.settings.kappa * s.dt);
-  double target_now = 0.0;
-  int stage_now = 0;
+  const double kappa_hold = cfg.get<double>("host.kappa");
+  const double stage_steps = stage_s / s.settings.lab_map / (kappa_hold * dt0);
 
   engine::recorder<sim_t> rec;
   rec.add("stage", [&stage_now](const sim_t&) { return static_cast<double>(stage_now); });
@@ -283,9 +380,13 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   rec.add("stress_target_Pa", [&target_now](const sim_t&) { return target_now; });
   rec.add("failed", [&failed](const sim_t&) { return failed ? 1.0 : 0.0; });
   rec.add("kappa", [](const sim_t& x) { return x.settings.kappa; });
-  rec.open(out);
-  rec.row(s);
-  rec.snapshot(s);
+  if (opt.restart.empty()) {
+    rec.open(out);
+    rec.row(s);
+    rec.snapshot(s);
+  } else {
+    rec.open(out, rows_at_checkpoint, s.t_rpt);  // drops the rows written after the checkpoint
+  }
 
   // Each stage is a load step (a servo ramp at the small kappa creep.ramp_kappa and a constant
   // loading rate, creep.ramp_steps per 0.1 sigma_peak: the lab applies a load step in minutes,
@@ -293,7 +394,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   // kappa within [creep.kappa_min, host.kappa]: down while the assembly is not quasi-static
   // (physics.md 5.6 item 5: R_u above creep.adapt_ru, or the platen stress off its target by
   // more than creep.adapt_servo_tol, 5.4), up again while it is well inside both limits.
-  const double kappa_hold = s.settings.kappa, kappa_ramp = cfg.get<double>("creep.ramp_kappa");
+  const double kappa_ramp = cfg.get<double>("creep.ramp_kappa");
   const auto ramp_steps = static_cast<std::uint64_t>(cfg.get<std::int64_t>("creep.ramp_steps"));
   engine::kappa_adapt<sim_t> adapt;
   adapt.kappa_max = kappa_hold;
@@ -306,9 +407,6 @@ int run(const io::config& cfg, const io::cli_options& opt) {
       return std::max(x.unbalanced_ratio() / ru_max, err / tol);
     };
   }
-  // The on-line rate of the failure criterion 5.6 4(i), over 2 % of the stage (physics.md 7).
-  std::unique_ptr<engine::rate_watch> watch;
-  engine::protocol<sim_t> pr;
   double prev_target = conf;
   for (std::size_t k = 0; k < ratios.size(); ++k) {
     const double ext = k + 1 == ratios.size() ? static_cast<double>(extend) : 1.0;
@@ -369,15 +467,32 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     pr.stages.push_back(c);
   }
 
-  struct stage_record {
-    double t0, t_ramp, t_end;
-    std::uint64_t steps0, cracks0;
-  };
-  std::vector<stage_record> sr;
-  std::vector<ucmct::sample_row> rows;
-  std::vector<double> marks;
   const auto every = static_cast<std::uint64_t>(cfg.get<std::int64_t>("output.record_every"));
+  const auto ck_every = static_cast<std::uint64_t>(cfg.get<std::int64_t>("checkpoint.every"));
+  const auto ck_stop = static_cast<std::uint64_t>(cfg.get<std::int64_t>("checkpoint.stop_after"));
+  std::uint64_t ck_written = 0;
   const auto creep_w0 = std::chrono::steady_clock::now();
+  auto since = [](std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  // The creep phase only: the config (compared on restart), the history row count (the
+  // restart truncates history.csv to it), the sample and short-term results, the engine
+  // state, the protocol position, the loop state. Committed atomically (io/checkpoint.hpp).
+  auto checkpoint = [&]() {
+    io::checkpoint_writer w(checkpoint_kind, engine::checkpoint_version);
+    w.put(ucmct_payload_version);
+    w.put(cfg.to_toml());
+    w.put(static_cast<std::uint64_t>(rec.rows()));
+    sample_fields([&w](auto& v) { w.put(v); });
+    engine::save(s, w);
+    engine::save(pr, w);
+    loop_fields([&w](auto& v) { w.put(v); });
+    w.put(static_cast<std::uint8_t>(watch ? 1 : 0));
+    if (watch) watch->save(w);
+    w.put(wall_before + since(wall0));
+    w.put(creep_wall_before + since(creep_w0));
+    w.commit(out.checkpoint);
+  };
   while (!pr.done() && !failed) {
     const bool loading = pr.index % 2 == 0;
     if (!pr.started && loading) {
@@ -399,11 +514,20 @@ int run(const io::config& cfg, const io::cli_options& opt) {
       sr.back().t_end = s.t_lab() / 3600.0;
       rec.snapshot(s);  // stage end (or failure)
     }
+    // At every stage end (load step and hold) and every checkpoint.every steps.
+    if (ended || (ck_every && s.step_count % ck_every == 0)) {
+      checkpoint();
+      if (ck_stop && ++ck_written == ck_stop) {
+        prog.message("stopped after checkpoint " + std::to_string(ck_written) + " at step " +
+                     std::to_string(s.step_count) + " (checkpoint.stop_after)");
+        return exit_stopped;
+      }
+    }
   }
   prog.finish({.stage = "done", .fraction = 1.0, .strain = b.strain(s, 1),
                .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
                .step = static_cast<std::int64_t>(s.step_count)});
-  const double creep_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - creep_w0).count();
+  const double creep_wall = creep_wall_before + since(creep_w0);
 
   // Per-stage numbers and the smoothed rate history.
   nlohmann::json stages = nlohmann::json::array();
@@ -500,7 +624,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   j["cracks_tension"] = s.cracks_tension;
   j["cracks_shear"] = s.cracks_shear;
   j["creep_wall_time_s"] = creep_wall;
-  j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  j["wall_time_s"] = wall_before + since(wall0);  // after a restart: up to the checkpoint + this run
   j["threads"] = omp_get_max_threads();
   j["config"] = io::to_json(cfg);
   io::write_summary(out.summary_json, j);

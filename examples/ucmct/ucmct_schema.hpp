@@ -32,10 +32,10 @@ inline rptdem::io::schema make_schema() {
   s.real("wall.mu", 0.0, "-", "platen / side wall friction coefficient", non_negative());
   s.real("fj.emod", 52e9, "Pa", "FJ effective modulus E*", positive());
   s.real("fj.kratio", 2.0, "-", "FJ stiffness ratio", positive());
-  s.real("fj.sigma_c", 36.2e6, "Pa", "FJ mean tensile strength", non_negative());
-  s.real("fj.sigma_c_sd", 7.24e6, "Pa", "FJ tensile strength standard deviation", non_negative());
-  s.real("fj.coh", 87e6, "Pa", "FJ mean cohesion", non_negative());
-  s.real("fj.coh_sd", 17.4e6, "Pa", "FJ cohesion standard deviation", non_negative());
+  s.real("fj.sigma_c", 41.9e6, "Pa", "FJ mean tensile strength", non_negative());
+  s.real("fj.sigma_c_sd", 8.38e6, "Pa", "FJ tensile strength standard deviation", non_negative());
+  s.real("fj.coh", 100.6e6, "Pa", "FJ mean cohesion", non_negative());
+  s.real("fj.coh_sd", 20.12e6, "Pa", "FJ cohesion standard deviation", non_negative());
   s.real("fj.phi_deg", 30.0, "deg", "FJ local friction angle", in_range(0.0, 89.9));
   s.real("fj.mu", 0.6, "-", "FJ friction coefficient of unbonded elements", non_negative());
   s.real("fj.g_install", 5e-5, "m", "installation gap g_i", non_negative());
@@ -45,8 +45,8 @@ inline rptdem::io::schema make_schema() {
   s.real("hybrid.phi_gapped", 0.0, "-", "gapped share of the FJ interfaces", in_range(0.0, 1.0));
   s.string("rpt.material", "slate", "RPT parameter set (paper Table 1)", one_of({"slate", "pseudo_rock"}));
   // Host and clocks (physics.md 1.6.5, 1.6.8, 5.2, 5.3).
-  s.real("host.kappa", 1e4, "-", "RPT time scale dt_RPT / dt_DEM (numerical acceleration)", positive());
-  s.real("host.lab_map", 14400.0, "-", "calibrated t_lab / t_RPT (24 h <-> 6 s, docs/ucmct.md)", positive());
+  s.real("host.kappa", 1000.0, "-", "RPT time scale dt_RPT / dt_DEM (numerical acceleration); the upper bound of the adaptive kappa of the holds", positive());
+  s.real("host.lab_map", 864000.0, "-", "calibrated t_lab / t_RPT (24 h <-> 0.1 s, docs/ucmct.md)", positive());
   s.real("host.damping", 0.7, "-", "PFC local damping", in_range(0.0, 1.0));
   s.real("host.dt_safety", 0.8, "-", "time step safety factor", in_range(1e-3, 1.0));
   s.real("host.density_scale", 1.0, "-", "mass scaling for quasi-static runs", positive());
@@ -64,12 +64,12 @@ inline rptdem::io::schema make_schema() {
   s.real_array("creep.ratios", {0.5, 0.6, 0.7, 0.8, 0.9}, "-", "stage stress / sigma_peak", positive());
   s.real("creep.stage_lab_h", 24.0, "h", "lab duration of each stage", positive());
   s.integer("creep.ramp_steps", 4000, "-", "steps of a load step per 0.1 sigma_peak of load increment (constant loading rate; at least this many)", positive());
-  s.real("creep.ramp_kappa", 100.0, "-", "RPT time scale during load steps (a load step lasts about a lab minute)", positive());
+  s.real("creep.ramp_kappa", 1.0, "-", "RPT time scale during load steps (a 0.1 sigma_peak load step lasts ramp_steps x ramp_kappa x dt x lab_map of lab time)", positive());
   s.real("creep.servo_v_max", 2.0, "m/s", "platen servo speed limit", positive());
   s.real("creep.confinement", 1e5, "Pa", "lateral servo stress during creep", non_negative());
   s.real("creep.peak_override", 0.0, "Pa", "> 0: sigma_peak used when short.run is false", non_negative());
   s.real("creep.peak_strain_override", 0.003, "-", "peak strain used when short.run is false", positive());
-  s.real("creep.kappa_min", 100.0, "-", "lower bound of the adaptive kappa of the holds (host.kappa is the upper; equal: no adaptation)", positive());
+  s.real("creep.kappa_min", 1.0, "-", "lower bound of the adaptive kappa of the holds (host.kappa is the upper; equal: no adaptation)", positive());
   s.real("creep.adapt_ru", 1e-3, "-", "quasi-static limit on R_u during holds (5.6 item 5): above it kappa is halved", positive());
   s.real("creep.adapt_servo_tol", 0.005, "-", "quasi-static limit on the platen stress error during holds (5.4: 0.5 %)", positive());
   s.integer("creep.adapt_every", 200, "-", "steps per adaptive-kappa decision", positive());
@@ -78,8 +78,12 @@ inline rptdem::io::schema make_schema() {
   s.real("creep.fail_stress_ratio", 0.9, "-", "servo failure: stress below this share of target ...", in_range(0.0, 1.0));
   s.real("creep.fail_stress_share", 0.002, "-", "... for more than this share of the stage (5.4)", in_range(0.0, 1.0));
   s.integer("creep.last_stage_extend", 1, "-", "lab duration factor of the last stage (1 = same as others)", positive());
+  // Checkpoint and restart of the creep phase (docs/ucmct.md); these keys do not change the
+  // results, so a restart does not compare them with the checkpoint's configuration.
+  s.integer("checkpoint.every", 20000, "steps", "checkpoint interval during the creep stages (also at every stage end); 0 = at stage ends only", non_negative());
+  s.integer("checkpoint.stop_after", 0, "-", "testing aid: exit with code 3 right after writing this many checkpoints in this process (0 = never)", non_negative());
   // Output.
-  s.integer("output.record_every", 100, "-", "history row interval of the creep stages [steps]", positive());
+  s.integer("output.record_every", 20, "-", "history row interval of the creep stages [steps]", positive());
   s.integer("output.threads_hint", 1, "-", "threads when --threads is not given (1: fastest on a shared machine)", positive());
   return s;
 }

@@ -2,7 +2,8 @@
 if(TARGET rptdem_ucmct AND TARGET rptdem_creep_signature)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(rptdem_case_tests main.cpp test_ucmct.cpp)
-  target_include_directories(rptdem_case_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/ucmct)
+  target_include_directories(rptdem_case_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/ucmct
+                             ${PROJECT_SOURCE_DIR}/examples/engine)
   target_link_libraries(rptdem_case_tests PRIVATE nlohmann_json::nlohmann_json doctest::doctest
                         rptdem_project_options)
   target_compile_definitions(rptdem_case_tests PRIVATE
@@ -15,10 +16,13 @@ if(TARGET rptdem_ucmct AND TARGET rptdem_creep_signature)
   add_test(NAME ucmct_stage_stats COMMAND rptdem_case_tests --test-suite=ucmct_stats)
   # The quick preset: short-term test, two creep stages, failure, signatures (< 5 min, 2 cores).
   add_test(NAME ucmct_quick COMMAND rptdem_case_tests --test-suite=ucmct_quick)
+  # Creep stopped at checkpoints, restarted, compared byte for byte with an uninterrupted
+  # run (a reduced quick run: about 80 s, two genesis runs, 2 cores).
+  add_test(NAME ucmct_restart COMMAND rptdem_case_tests --test-suite=ucmct_restart)
   set_tests_properties(ucmct_stage_stats PROPERTIES LABELS case TIMEOUT 60)
   if(RPTDEM_SANITIZE)  # ASan + UBSan make the engine several times slower
-    set_tests_properties(ucmct_quick PROPERTIES LABELS case TIMEOUT 1200)
+    set_tests_properties(ucmct_quick ucmct_restart PROPERTIES LABELS case TIMEOUT 1200)
   else()
-    set_tests_properties(ucmct_quick PROPERTIES LABELS case TIMEOUT 300)
+    set_tests_properties(ucmct_quick ucmct_restart PROPERTIES LABELS case TIMEOUT 300)
   endif()
 endif()

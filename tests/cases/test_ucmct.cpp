@@ -1,22 +1,97 @@
-// The UCMCT case (issue 5): the per-stage numbers against closed forms, and the `quick`
+// The UCMCT case (issue 5): the per-stage numbers against closed forms, the `quick`
 // preset end to end (short-term test, two creep stages, failure) with the creep-signature
-// checker (physics.md 7.2). Expected values come from physics and from the output contract,
+// checker (physics.md 7.2), and checkpoint/restart of the creep phase against an
+// uninterrupted run. Expected values come from physics and from the output contract,
 // never from a previous run of the code.
 #include "stage_stats.hpp"
+
+#include "engine/rate_watch.hpp"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
+
 namespace fs = std::filesystem;
 
+namespace {
+
+/// A minimal in-memory archive with the put/get of io/checkpoint.hpp (no file, no checksum).
+struct mem_archive {
+  std::vector<unsigned char> bytes;
+  std::size_t pos = 0;
+  template <class T>
+  void put(const T& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    bytes.insert(bytes.end(), p, p + sizeof(T));
+  }
+  template <class T>
+  void put(const std::vector<T>& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    for (const auto& e : v) put(e);
+  }
+  template <class T>
+  void get(T& v) {
+    std::memcpy(&v, bytes.data() + pos, sizeof(T));
+    pos += sizeof(T);
+  }
+  template <class T>
+  void get(std::vector<T>& v) {
+    std::uint64_t n = 0;
+    get(n);
+    v.resize(n);
+    for (auto& e : v) get(e);
+  }
+};
+
+bool same_bits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
+
+}  // namespace
+
 TEST_SUITE("ucmct_stats") {
+  TEST_CASE("rate_watch: a watch loaded from a checkpoint trips exactly where the original does") {
+    // Primary creep, then an accelerating (tertiary) strain: the rate criterion trips late.
+    auto strain = [](double t) {
+      return 1e-4 * std::log1p(t / 0.05) + (t > 1.0 ? 1e-5 * std::expm1(6.0 * (t - 1.0)) : 0.0);
+    };
+    rptdem::engine::rate_watch a(0.1, 10.0), fresh(0.1, 10.0);
+    const int saved_at = 110, n = 300;
+    int trip_a = -1;
+    for (int k = 0; k <= saved_at; ++k) a.add(0.01 * k, strain(0.01 * k));
+    mem_archive ar;
+    a.save(ar);
+    rptdem::engine::rate_watch b(1.0, 0.0);  // window and factor come from the archive too
+    b.load(ar);
+    CHECK(ar.pos == ar.bytes.size());
+    int trip_b = -1, trip_fresh = -1;
+    for (int k = saved_at + 1; k <= n; ++k) {
+      const double t = 0.01 * k, e = strain(t);
+      const bool ta = a.add(t, e), tb = b.add(t, e), tf = fresh.add(t, e);
+      CHECK(ta == tb);
+      CHECK(same_bits(a.rate(), b.rate()));
+      CHECK(same_bits(a.min_rate(), b.min_rate()));
+      if (ta && trip_a < 0) trip_a = k;
+      if (tb && trip_b < 0) trip_b = k;
+      if (tf && trip_fresh < 0) trip_fresh = k;
+    }
+    MESSAGE("trips at sample " << trip_a << " (loaded " << trip_b << ", restarted empty " << trip_fresh << ")");
+    CHECK(trip_a > saved_at);
+    CHECK(trip_b == trip_a);
+    CHECK(trip_fresh != trip_a);  // the state matters: an empty watch would trip elsewhere
+  }
+
+
   TEST_CASE("stage_summary: linear creep has a constant rate and exact strains") {
     // ramp 0 -> 1e-3 over [0, 1] h, then 2e-5 / h for 23 h.
     std::vector<ucmct::sample_row> r;
@@ -151,5 +226,131 @@ TEST_SUITE("ucmct_quick") {
     CHECK(s0.at("primary").at("ratio").get<double>() >= 3.0);
     CHECK(s1.at("tertiary").at("rise_ratio").get<double>() >= 10.0);
     CHECK(s1.at("failure").at("pass").get<bool>());
+  }
+}
+
+namespace {
+
+/// Exit code of a std::system() call (-1 if the command did not exit normally).
+int exit_code(int rc) { return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1; }
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::vector<std::string> lines_of(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> v;
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+/// summary.json without its wall times (the only numbers a restart may change).
+nlohmann::json without_wall_times(nlohmann::json j) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end();) {
+      if (ends_with(it.key(), "wall_time_s")) it = j.erase(it);
+      else {
+        *it = without_wall_times(*it);
+        ++it;
+      }
+    }
+  }
+  return j;
+}
+
+}  // namespace
+
+TEST_SUITE("ucmct_restart") {
+  TEST_CASE("creep stopped at checkpoints and restarted gives the outputs of an uninterrupted run") {
+    // A reduced quick run: one 0.7 stage of 2 h lab time (its hold ends in rate failure),
+    // a checkpoint every 2,000 steps and at each stage end; the creep starts at step 53,000
+    // (the genesis steps; the short-term test runs on a copy), its load step ends near 81,000.
+    const fs::path root = fs::path(CASE_OUT_DIR) / "ucmct_restart";
+    fs::remove_all(root);
+    const fs::path full = root / "full", part = root / "part";
+    const std::string base = std::string("\"") + UCMCT_EXE + "\" --config \"" + UCMCT_TOML +
+                             "\" --preset quick --quiet --set creep.ratios=[0.7]"
+                             " --set creep.stage_lab_h=2 --set checkpoint.every=2000";
+    REQUIRE(run(base + " --out \"" + full.string() + "\"") == 0);
+    const auto full_rows = lines_of(full / "history.csv");
+    REQUIRE(full_rows.size() > 10);
+
+    const fs::path ckpt = part / "restart.ckpt";
+    // Stops, counted per process: in the load step (7th checkpoint, step 66,000), at the load
+    // step's end (the 8th after that: the restarted run starts the hold), mid-hold (82,000:
+    // the rate watch, the servo criterion and the adaptive kappa go on from the checkpoint).
+    const std::vector<int> stops{7, 8, 1};
+    std::vector<std::string> hist;
+    for (std::size_t k = 0; k <= stops.size(); ++k) {
+      std::string cmd = base + " --out \"" + part.string() + "\"";
+      if (k > 0) cmd += " --restart \"" + ckpt.string() + "\"";
+      if (k < stops.size()) cmd += " --set checkpoint.stop_after=" + std::to_string(stops[k]);
+      const int rc = exit_code(run(cmd));
+      if (k == stops.size()) {
+        REQUIRE(rc == 0);
+        break;
+      }
+      REQUIRE(rc == 3);  // checkpoint.stop_after reached
+      REQUIRE(non_empty(ckpt));
+      // What was written up to the checkpoint is what the uninterrupted run wrote.
+      hist = lines_of(part / "history.csv");
+      REQUIRE(hist.size() + 1 < full_rows.size());
+      CHECK(std::equal(hist.begin(), hist.end(), full_rows.begin()));
+      MESSAGE("stopped at history row " << hist.size() - 1 << ": " << hist.back().substr(0, 40));
+      // A killed run also leaves rows written after its last checkpoint, the last one torn:
+      // the restart must drop them (history.csv is truncated to the checkpoint's row count).
+      std::ofstream(part / "history.csv", std::ios::app)
+          << full_rows[hist.size()] << "\n" << full_rows[hist.size() + 1].substr(0, 25);
+    }
+    // The last stop was inside the hold: kappa (the last column) adapts there above the
+    // ramp's 100.
+    {
+      REQUIRE(ends_with(full_rows[0], ",kappa"));
+      std::size_t first_hold = 0;
+      for (std::size_t r = 1; r < full_rows.size() && !first_hold; ++r)
+        if (std::stod(full_rows[r].substr(full_rows[r].rfind(',') + 1)) > 100.0) first_hold = r;
+      REQUIRE(first_hold > 0);
+      CHECK(hist.size() - 1 > first_hold);
+    }
+
+    // Byte-identical results.
+    for (const char* f : {"history.csv", "stages.csv", "creep_rate.csv", "short_term/history.csv",
+                          "vtk/particles.pvd", "vtk/contacts.pvd"}) {
+      INFO(f << ": " << fs::file_size(full / f) << " bytes");
+      REQUIRE(non_empty(full / f));
+      CHECK(read_bytes(full / f) == read_bytes(part / f));
+    }
+    std::size_t vtp = 0;
+    for (const auto& e : fs::directory_iterator(full / "vtk")) {
+      if (e.path().extension() != ".vtp") continue;
+      ++vtp;
+      INFO(e.path().filename().string());
+      CHECK(read_bytes(e.path()) == read_bytes(part / "vtk" / e.path().filename()));
+    }
+    CHECK(vtp >= 4);
+    const auto js_full = read_json(full / "summary.json"), js_part = read_json(part / "summary.json");
+    CHECK(js_full.at("failed").get<bool>());  // the hold's failure was found again after the restart
+    CHECK(without_wall_times(js_full) == without_wall_times(js_part));
+
+    // A restart with another configuration is refused, naming the checkpoint and the key,
+    // before it touches any output.
+    const auto before = read_bytes(part / "history.csv"), toml = read_bytes(part / "config.toml");
+    const fs::path err = root / "refused.txt";
+    const int rc = exit_code(run(base + " --set creep.stage_lab_h=3 --out \"" + part.string() +
+                                 "\" --restart \"" + ckpt.string() + "\" 2> \"" + err.string() + "\""));
+    CHECK(rc == 1);
+    const std::string msg = read_bytes(err);
+    MESSAGE(msg);
+    CHECK(msg.find(ckpt.string()) != std::string::npos);
+    CHECK(msg.find("another configuration") != std::string::npos);
+    CHECK(msg.find("creep.stage_lab_h") != std::string::npos);
+    CHECK(read_bytes(part / "history.csv") == before);
+    CHECK(read_bytes(part / "config.toml") == toml);
   }
 }

@@ -4,6 +4,8 @@
 // the same thing in rptdem_engine_run and in each case.
 #pragma once
 
+#include "engine/genesis.hpp"
+#include "engine/install.hpp"
 #include "io/config.hpp"
 
 #include "rptdem/kinetics/presets.hpp"
@@ -41,6 +43,34 @@ void configure_from(Sim& s, const io::config& c) {
   s.settings.lab_map = c.get<double>("host.lab_map");
   s.settings.local_damping = c.get<double>("host.damping");
   s.settings.dt_safety = c.get<double>("host.dt_safety");
+}
+
+/// The genesis of a box of the given size from the sample.* keys (radius expansion).
+template <int Dim>
+genesis_spec<Dim> genesis_from(const io::config& c, const vec<Dim>& size) {
+  genesis_spec<Dim> g;
+  g.size = size;
+  g.r_min = c.get<double>("sample.r_min");
+  g.r_max = c.get<double>("sample.r_max");
+  g.porosity = c.get<double>("sample.porosity");
+  g.seed = static_cast<std::uint64_t>(c.get<std::int64_t>("sample.seed"));
+  g.sigma0 = c.get<double>("sample.sigma0");
+  g.grow_steps = static_cast<std::uint64_t>(c.get<std::int64_t>("sample.grow_steps"));
+  g.settle_max = static_cast<std::uint64_t>(c.get<std::int64_t>("sample.settle_max"));
+  return g;
+}
+
+/// The hybrid installation from the fj.* and hybrid.* keys.
+inline install_spec install_from(const io::config& c) {
+  install_spec in;
+  in.gap = c.get<double>("fj.g_install");
+  in.lm_fraction = c.get<double>("hybrid.lm_fraction");
+  in.seed = static_cast<std::uint64_t>(c.get<std::int64_t>("hybrid.seed"));
+  in.phi_bonded = c.get<double>("hybrid.phi_bonded");
+  in.phi_gapped = c.get<double>("hybrid.phi_gapped");
+  in.sigma_c_sd = c.get<double>("fj.sigma_c_sd");
+  in.coh_sd = c.get<double>("fj.coh_sd");
+  return in;
 }
 
 }  // namespace rptdem::engine

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <deque>
 #include <limits>
+#include <vector>
 
 namespace rptdem::engine {
 
@@ -31,6 +32,21 @@ class rate_watch {
 
   double rate() const { return rate_; }          ///< last windowed rate [strain / time]
   double min_rate() const { return min_; }       ///< smallest positive windowed rate so far
+
+  /// The whole state to a checkpoint archive and back (io/checkpoint.hpp put/get), so a
+  /// stage restarted mid-way keeps its window and minimum and trips at the same sample.
+  template <class W>
+  void save(W& w) const {
+    w.put(window_); w.put(factor_); w.put(rate_); w.put(min_);
+    w.put(std::vector<sample>(samples_.begin(), samples_.end()));
+  }
+  template <class R>
+  void load(R& r) {
+    r.get(window_); r.get(factor_); r.get(rate_); r.get(min_);
+    std::vector<sample> v;
+    r.get(v);
+    samples_.assign(v.begin(), v.end());
+  }
 
  private:
   struct sample {

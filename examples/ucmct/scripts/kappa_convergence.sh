@@ -1,19 +1,28 @@
 #!/usr/bin/env bash
 # Time-map convergence (issue 5 item 8; physics.md 1.6.5, 1.6.8): the same stages run with
-# kappa = K and K / 4 (4x the steps per stage, the same lab time); the creep strain per stage
+# the adaptive kappa of the holds bounded by [KMIN, K] and by [KMIN / 4, K / 4] (every kappa
+# of the run 4x smaller: about 4x the steps, the same lab time); the creep strain per stage
 # must change by less than 10 % (quasi-static equivalence). Prints a markdown table and
 # writes OUT/kappa_convergence.csv.
-#   scripts/kappa_convergence.sh BUILD_DIR OUT_DIR PEAK_PA K [RATIOS] [extra --set args...]
+#   scripts/kappa_convergence.sh BUILD_DIR OUT_DIR PEAK_PA PEAK_STRAIN K KMIN [RATIOS] [extra --set args...]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
-build="$1"; out="$2"; peak="$3"; k="$4"; ratios="${5:-[0.5,0.7]}"; shift 5 || shift $#
+build="$1"; out="$2"; peak="$3"; peak_strain="$4"; k="$5"; kmin="$6"; ratios="${7:-[0.5,0.7]}"
+shift 7 || shift $#
 exe="$build/examples/ucmct/rptdem_ucmct"
 k4=$(awk -v k="$k" 'BEGIN { printf "%.6g", k / 4 }')
+kramp=$(awk -F'[=#]' '/^ramp_kappa/ { print $2 + 0 }' "$here/ucmct.toml")
+kmin4=$(awk -v k="$kmin" 'BEGIN { printf "%.6g", k / 4 }')
 mkdir -p "$out"
 for kk in "$k" "$k4"; do
+  km=$kmin; [ "$kk" = "$k" ] || km=$kmin4
+  # The ramps too: every kappa of the run scales by the same factor.
+  kr=$(awk -v a="$kk" -v b="$k" -v r="$kramp" 'BEGIN { printf "%.6g", r * a / b }')
   t0=$SECONDS; "$exe" --config "$here/ucmct.toml" --quiet \
-    --out "$out/kappa_$kk" --set host.kappa="$kk" --set short.run=false \
-    --set creep.peak_override="$peak" --set "creep.ratios=$ratios" "$@"
+    --out "$out/kappa_$kk" --set host.kappa="$kk" --set creep.kappa_min="$km" \
+    --set creep.ramp_kappa="$kr" --set short.run=false \
+    --set creep.peak_override="$peak" --set creep.peak_strain_override="$peak_strain" \
+    --set "creep.ratios=$ratios" "$@"
   echo "kappa=$kk wall $((SECONDS - t0)) s"
 done
 paste -d, "$out/kappa_$k/stages.csv" "$out/kappa_$k4/stages.csv" | awk -F, -v a="$k" -v b="$k4" '
