@@ -209,7 +209,7 @@ struct stage_record {
 // Checkpoint of the creep phase: kind tag, and the layout of this program's payload around
 // the engine's state (the file's host version is the engine's, which engine::load reads).
 constexpr const char* checkpoint_kind = "rptdem-ucmct2d-creep";
-constexpr std::uint32_t ucmct_payload_version = 1;
+constexpr std::uint32_t ucmct_payload_version = 2;  // 2: rate_watch keeps above_since
 constexpr int exit_stopped = 3;  ///< checkpoint.stop_after reached (a testing aid)
 
 std::string show(const io::value& v) {

@@ -92,6 +92,42 @@ TEST_SUITE("ucmct_stats") {
   }
 
 
+  TEST_CASE("rate_watch: a tertiary acceleration trips it, a burst of bond breaks does not") {
+    // Log-time primary creep a ln(1 + t / tau), rate a / (tau + t) [1/h], over 24 h.
+    const double a = 1e-4, tau = 0.05, w = 0.48;  // window: 2 % of 24 h
+    auto primary = [&](double t) { return a * std::log1p(t / tau); };
+    auto first_trip = [&](auto strain) {
+      rptdem::engine::rate_watch rw(w, 100.0);
+      for (int k = 0; k <= 24000; ++k)
+        if (rw.add(1e-3 * k, strain(1e-3 * k))) return 1e-3 * k;
+      return -1.0;
+    };
+    // Primary alone never trips.
+    CHECK(first_trip(primary) < 0.0);
+    // A burst: a strain step of 1e-3 at 12 h (the secant jumps far above 100 x the minimum
+    // rate a / 24 ~ 4e-6 per hour for one window, then falls): no trip.
+    CHECK(first_trip([&](double t) { return primary(t) + (t > 12.0 ? 1e-3 : 0.0); }) < 0.0);
+    // A tertiary from 12 h: b (exp(c (t - 12)) - 1), rate b c exp(c (t - 12)). The secant over
+    // [t - w, t] exceeds 100 x the minimum once b (exp(c (t - 12)) - exp(c (t - 12 - w))) / w
+    // does; the watch trips one window later (the criterion must hold for a full window).
+    const double b = 1e-6, c = 2.0;
+    auto tertiary = [&](double t) { return primary(t) + (t > 12.0 ? b * std::expm1(c * (t - 12.0)) : 0.0); };
+    const double t_trip = first_trip(tertiary);
+    REQUIRE(t_trip > 12.0);
+    // Where the secant first crosses 100 x the minimum (the minimum is about the primary rate
+    // just before the tertiary takes over, found by the watch itself: bracket it).
+    rptdem::engine::rate_watch probe(w, 0.0);
+    double t_cross = -1.0, min_seen = 1e9;
+    for (int k = 0; k <= 24000 && t_cross < 0.0; ++k) {
+      const double t = 1e-3 * k;
+      probe.add(t, tertiary(t));
+      if (probe.rate() > 0.0) min_seen = std::min(min_seen, probe.rate());
+      if (probe.rate() > 100.0 * min_seen) t_cross = t;
+    }
+    REQUIRE(t_cross > 12.0);
+    CHECK(t_trip == doctest::Approx(t_cross + w).epsilon(2e-3 / t_cross));
+  }
+
   TEST_CASE("stage_summary: linear creep has a constant rate and exact strains") {
     // ramp 0 -> 1e-3 over [0, 1] h, then 2e-5 / h for 23 h.
     std::vector<ucmct::sample_row> r;

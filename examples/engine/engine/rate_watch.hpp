@@ -1,9 +1,12 @@
 // engine/rate_watch.hpp: the on-line strain rate of a creep stage and the rate criterion of
 // creep failure, physics.md 5.6 step 4(i): "strain rate > 100 x minimum stage rate and still
 // accelerating". The rate is the secant over a trailing window in lab time (physics.md 7 smooths
-// over 2 % of the stage duration), so isolated bond-break jumps do not trip it.
+// over 2 % of the stage duration). A burst of bond breaks is a step in strain, so the secant
+// over it is a plateau one window long that then falls; a tertiary keeps rising. Hence the
+// criterion: above factor x the minimum for at least one full window, and still rising.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <deque>
 #include <limits>
@@ -26,8 +29,11 @@ class rate_watch {
     const double previous = rate_;
     rate_ = rate;
     if (rate > 0.0 && rate < min_) min_ = rate;
-    return factor_ > 0.0 && min_ < std::numeric_limits<double>::infinity() &&
-           rate > factor_ * min_ && rate > previous;
+    const bool above = factor_ > 0.0 && min_ < std::numeric_limits<double>::infinity() &&
+                       rate > factor_ * min_;
+    if (!above) above_since_ = std::numeric_limits<double>::quiet_NaN();
+    else if (std::isnan(above_since_)) above_since_ = t;
+    return above && t - above_since_ >= window_ && rate > previous;
   }
 
   double rate() const { return rate_; }          ///< last windowed rate [strain / time]
@@ -37,12 +43,12 @@ class rate_watch {
   /// stage restarted mid-way keeps its window and minimum and trips at the same sample.
   template <class W>
   void save(W& w) const {
-    w.put(window_); w.put(factor_); w.put(rate_); w.put(min_);
+    w.put(window_); w.put(factor_); w.put(rate_); w.put(min_); w.put(above_since_);
     w.put(std::vector<sample>(samples_.begin(), samples_.end()));
   }
   template <class R>
   void load(R& r) {
-    r.get(window_); r.get(factor_); r.get(rate_); r.get(min_);
+    r.get(window_); r.get(factor_); r.get(rate_); r.get(min_); r.get(above_since_);
     std::vector<sample> v;
     r.get(v);
     samples_.assign(v.begin(), v.end());
@@ -56,6 +62,7 @@ class rate_watch {
   std::deque<sample> samples_;
   double rate_ = std::numeric_limits<double>::quiet_NaN();
   double min_ = std::numeric_limits<double>::infinity();
+  double above_since_ = std::numeric_limits<double>::quiet_NaN();  ///< t the rate went above
 };
 
 }  // namespace rptdem::engine
