@@ -240,23 +240,24 @@ TEST_SUITE("ucmct_quick") {
     CHECK(stages[1].at("duration_lab_h").get<double>() < stage_h);
 
     // Signatures with the checker (physics.md 7.2): no failure and no tertiary creep below
-    // the last stage, creep failure in the last one (exit code 0 = all met).
+    // the last stage; in the last one tertiary creep (a rise >= 10 x the minimum rate,
+    // accelerating through the last 10 % of the time to failure), a crack burst (dN/dt >= 10 x
+    // its secondary value) and creep failure (exit code 0 = all met).
     const fs::path verdict = out / "signatures.json";
     const int rc = run(std::string("\"") + CHECKER_EXE + "\" \"" + (out / "history.csv").string() +
                        "\" --time t_lab_h --strain axial_strain --stress stress_target_Pa"
                        " --cracks cracks_total --failure-column failed --quiet"
-                       " --require no-failure:0 --require no-tertiary:0 --require failure:1 -o \"" +
+                       " --require no-failure:0 --require no-tertiary:0 --require failure:1"
+                       " --require tertiary:1 --require crack-burst:1 -o \"" +
                        verdict.string() + "\" > /dev/null");
     CHECK(rc == 0);
     REQUIRE(non_empty(verdict));
     const auto v = read_json(verdict);
     const auto& s0 = v.at("stages").at(0);
     const auto& s1 = v.at("stages").at(1);
-    // The quantitative parts of 7.2 from the checker's numbers: primary creep
-    // (rate(0.05 T) / rate(0.5 T) >= 3) below the last stage, and a tertiary rise of the
-    // rate >= 10 x its minimum before failure in the last stage. The monotonicity parts
-    // ("decreases monotonically", "d rate/dt > 0 throughout the last 10 %") are reported,
-    // not required: on ~1,900 grains single bond breaks show in the rate (docs/ucmct.md).
+    // The quantitative part of the primary signature below the last stage (rate(0.05 T) /
+    // rate(0.5 T) >= 3). Its "decreases monotonically" part is reported, not required: on
+    // ~1,900 grains bursts of bond breaks show in the rate (docs/ucmct.md).
     MESSAGE("primary stage 0: " << s0.at("primary").dump());
     MESSAGE("tertiary stage 1: " << s1.at("tertiary").dump());
     CHECK(s0.at("primary").at("ratio").get<double>() >= 3.0);
@@ -304,7 +305,7 @@ nlohmann::json without_wall_times(nlohmann::json j) {
 
 TEST_SUITE("ucmct_restart") {
   TEST_CASE("creep stopped at checkpoints and restarted gives the outputs of an uninterrupted run") {
-    // A reduced quick run: one 0.7 stage of 2 h lab time (its hold ends in rate failure),
+    // A reduced quick run: one 0.7 stage of 2 h lab time (its hold runs to the end),
     // a checkpoint every 2,000 steps and at each stage end; the creep starts at step 53,000
     // (the genesis steps; the short-term test runs on a copy), its load step ends near 81,000.
     const fs::path root = fs::path(CASE_OUT_DIR) / "ucmct_restart";
@@ -371,7 +372,8 @@ TEST_SUITE("ucmct_restart") {
     }
     CHECK(vtp >= 4);
     const auto js_full = read_json(full / "summary.json"), js_part = read_json(part / "summary.json");
-    CHECK(js_full.at("failed").get<bool>());  // the hold's failure was found again after the restart
+    // Every number of the summary (stage table, failure verdict, time map) but the wall times.
+    CHECK(js_full.at("stages").size() == 1);
     CHECK(without_wall_times(js_full) == without_wall_times(js_part));
 
     // A restart with another configuration is refused, naming the checkpoint and the key,

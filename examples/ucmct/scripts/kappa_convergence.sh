@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Time-map convergence (issue 5 item 8; physics.md 1.6.5, 1.6.8): the same stages run with
-# the adaptive kappa of the holds bounded by [KMIN, K] and by [KMIN / 4, K / 4] (every kappa
-# of the run 4x smaller: about 4x the steps, the same lab time); the creep strain per stage
-# must change by less than 10 % (quasi-static equivalence). Prints a markdown table and
-# writes OUT/kappa_convergence.csv.
+# the adaptive kappa of the holds bounded by [KMIN, K] and by [KMIN / 4, K / 4], the ramps' kappa
+# and the controller's quasi-static limits (R_u, servo error; both about proportional to kappa)
+# divided by 4 too, so that every kappa of the run is 4x smaller: about 4x the steps, the same
+# lab time. The creep strain per stage must change by less than 10 % (quasi-static
+# equivalence). Prints a markdown table and writes OUT/kappa_convergence.csv.
 #   scripts/kappa_convergence.sh BUILD_DIR OUT_DIR PEAK_PA PEAK_STRAIN K KMIN [RATIOS] [extra --set args...]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -11,16 +12,21 @@ build="$1"; out="$2"; peak="$3"; peak_strain="$4"; k="$5"; kmin="$6"; ratios="${
 shift 7 || shift $#
 exe="$build/examples/ucmct/rptdem_ucmct"
 k4=$(awk -v k="$k" 'BEGIN { printf "%.6g", k / 4 }')
-kramp=$(awk -F'[=#]' '/^ramp_kappa/ { print $2 + 0 }' "$here/ucmct.toml")
+# A [creep] value of the resolved config the first run wrote (its preset and --set included).
+val() { awk -F'[=#]' -v k="$1" '/^\[/ { sec = $0 } sec == "[creep]" && $1 ~ "^"k" *$" { print $2 + 0 }' "$out/kappa_$k/config.toml"; }
 kmin4=$(awk -v k="$kmin" 'BEGIN { printf "%.6g", k / 4 }')
 mkdir -p "$out"
 for kk in "$k" "$k4"; do
+  scaled=()
+  if [ "$kk" != "$k" ]; then  # the ramps and the controller's limits too
+    for key in ramp_kappa adapt_ru adapt_servo_tol; do
+      scaled+=(--set "creep.$key=$(awk -v x="$(val $key)" 'BEGIN { printf "%.6g", x / 4 }')")
+    done
+  fi
   km=$kmin; [ "$kk" = "$k" ] || km=$kmin4
-  # The ramps too: every kappa of the run scales by the same factor.
-  kr=$(awk -v a="$kk" -v b="$k" -v r="$kramp" 'BEGIN { printf "%.6g", r * a / b }')
   t0=$SECONDS; "$exe" --config "$here/ucmct.toml" --quiet \
-    --out "$out/kappa_$kk" --set host.kappa="$kk" --set creep.kappa_min="$km" \
-    --set creep.ramp_kappa="$kr" --set short.run=false \
+    --out "$out/kappa_$kk" --set host.kappa="$kk" --set creep.kappa_min="$km" "${scaled[@]}" \
+    --set short.run=false \
     --set creep.peak_override="$peak" --set creep.peak_strain_override="$peak_strain" \
     --set "creep.ratios=$ratios" "$@"
   echo "kappa=$kk wall $((SECONDS - t0)) s"
