@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the main example end to end: the paper's first case, the uniaxial compression
-# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; about 11
+# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; about 10
 # minutes on one core), then checks its creep signatures. Results in out/ucmct/
 # (override with RPTDEM_OUT). Installs what is missing, builds, runs.
 set -euo pipefail
@@ -13,8 +13,12 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 cmake --build "$build" -j "$jobs" --target rptdem_ucmct rptdem_creep_signature
 "$build/examples/ucmct/rptdem_ucmct" --config examples/ucmct/ucmct.toml --preset default \
   --out "$out" "$@"
-# The verdict of physics.md 7.2 per stage (JSON); informative here, so it never fails the run.
+# The verdict of physics.md 7.2 on every signature the UCMCT asks for (JSON; docs/ucmct.md
+# lists which are met); informative here, so it never fails the run.
 "$build/examples/tools/rptdem_creep_signature" "$out/history.csv" --time t_lab_h \
   --strain axial_strain --stress stress_target_Pa --cracks cracks_total --failure-column failed \
-  > "$out/signatures.json" || true
+  --require primary:0-3 --require no-failure:0-3 --require no-tertiary:0-3 \
+  --require secondary:0-4 --require tertiary:4 --require failure:4 --require crack-burst:4 \
+  --require damage-correlation:0-4 --require creep-strain-increasing \
+  --require stress-dependence --quiet -o "$out/signatures.json" > /dev/null || true
 echo "run_example: results in $out (history.csv, summary.json, plots/, vtk/, signatures.json)"

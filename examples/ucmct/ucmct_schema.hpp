@@ -69,7 +69,7 @@ inline rptdem::io::schema make_schema() {
   s.real("creep.confinement", 1e5, "Pa", "lateral servo stress during creep", non_negative());
   s.real("creep.peak_override", 0.0, "Pa", "> 0: sigma_peak used when short.run is false", non_negative());
   s.real("creep.peak_strain_override", 0.003, "-", "peak strain used when short.run is false", positive());
-  s.real("creep.kappa_min", 1.0, "-", "lower bound of the adaptive kappa of the holds (host.kappa is the upper; equal: no adaptation)", positive());
+  s.real("creep.kappa_min", 100.0, "-", "lower bound of the adaptive kappa of the holds (host.kappa is the upper; equal: no adaptation)", positive());
   s.real("creep.adapt_ru", 1e-3, "-", "quasi-static limit on R_u during holds (5.6 item 5): above it kappa is halved", positive());
   s.real("creep.adapt_servo_tol", 0.005, "-", "quasi-static limit on the platen stress error during holds (5.4: 0.5 %)", positive());
   s.integer("creep.adapt_every", 200, "-", "steps per adaptive-kappa decision", positive());
