@@ -5,6 +5,7 @@
 // sigma_peak this run measures in its own short-term test, never absolute numbers.
 #pragma once
 
+#include "engine/driver_config.hpp"
 #include "io/config.hpp"
 
 namespace ucmct {
@@ -15,41 +16,22 @@ inline rptdem::io::schema make_schema() {
   // Specimen and genesis (physics.md 6(a), 5.6 step 1).
   s.real("sample.width", 0.05, "m", "specimen width (x)", positive());
   s.real("sample.height", 0.10, "m", "specimen height (y, the loading axis)", positive());
-  s.real("sample.r_min", 2.5e-4, "m", "smallest grain radius", positive());
-  s.real("sample.r_max", 4.15e-4, "m", "largest grain radius", positive());
-  s.real("sample.porosity", 0.16, "-", "target porosity of the radius expansion", in_range(0.05, 0.9));
-  s.real("sample.density", 2750.0, "kg/m^3", "grain density", positive());
-  s.integer("sample.seed", 1, "-", "seed of the grain placement", non_negative());
-  s.real("sample.sigma0", 1e5, "Pa", "isotropic stress of equilibration before installation", positive());
-  s.integer("sample.grow_steps", 3000, "-", "steps of the radius expansion", positive());
+  rptdem::engine::declare_bound_keys(
+      s, {.grow_steps = 3000,
+          .settle_max = 40000,
+          .lm_emod = 52e9,
+          .fj_emod = 52e9,
+          .sigma_c = 41.9e6,
+          .sigma_c_sd = 8.38e6,
+          .coh = 100.6e6,
+          .coh_sd = 20.12e6,
+          .kappa = 1000.0,
+          .lab_map = 864000.0,
+          .kappa_doc = "RPT time scale dt_RPT / dt_DEM (numerical acceleration); the upper bound "
+                       "of the adaptive kappa of the holds",
+          .lab_map_doc = "calibrated t_lab / t_RPT (24 h <-> 0.1 s, docs/ucmct.md)"});
   s.real("sample.kappa", 1.0, "-", "RPT time scale during genesis (preparation, not creep)", positive());
   s.real("sample.servo_v_max", 1.0, "m/s", "wall servo speed limit of the genesis equilibration", positive());
-  s.integer("sample.settle_max", 40000, "-", "step limit of each genesis equilibration", positive());
-  // Contact laws (physics.md 2, 3, 4).
-  s.real("lm.emod", 52e9, "Pa", "LM effective modulus E*", positive());
-  s.real("lm.kratio", 2.0, "-", "LM stiffness ratio kn/ks", positive());
-  s.real("lm.mu", 0.6, "-", "LM Coulomb friction coefficient", non_negative());
-  s.real("wall.mu", 0.0, "-", "platen / side wall friction coefficient", non_negative());
-  s.real("fj.emod", 52e9, "Pa", "FJ effective modulus E*", positive());
-  s.real("fj.kratio", 2.0, "-", "FJ stiffness ratio", positive());
-  s.real("fj.sigma_c", 41.9e6, "Pa", "FJ mean tensile strength", non_negative());
-  s.real("fj.sigma_c_sd", 8.38e6, "Pa", "FJ tensile strength standard deviation", non_negative());
-  s.real("fj.coh", 100.6e6, "Pa", "FJ mean cohesion", non_negative());
-  s.real("fj.coh_sd", 20.12e6, "Pa", "FJ cohesion standard deviation", non_negative());
-  s.real("fj.phi_deg", 30.0, "deg", "FJ local friction angle", in_range(0.0, 89.9));
-  s.real("fj.mu", 0.6, "-", "FJ friction coefficient of unbonded elements", non_negative());
-  s.real("fj.g_install", 5e-5, "m", "installation gap g_i", non_negative());
-  s.real("hybrid.lm_fraction", 0.1, "-", "LM fraction r_LM of the installed contacts", in_range(0.0, 1.0));
-  s.integer("hybrid.seed", 1, "-", "seed of the law assignment and strength draws", non_negative());
-  s.real("hybrid.phi_bonded", 0.9, "-", "bonded share of the FJ interfaces", in_range(0.0, 1.0));
-  s.real("hybrid.phi_gapped", 0.0, "-", "gapped share of the FJ interfaces", in_range(0.0, 1.0));
-  s.string("rpt.material", "slate", "RPT parameter set (paper Table 1)", one_of({"slate", "pseudo_rock"}));
-  // Host and clocks (physics.md 1.6.5, 1.6.8, 5.2, 5.3).
-  s.real("host.kappa", 1000.0, "-", "RPT time scale dt_RPT / dt_DEM (numerical acceleration); the upper bound of the adaptive kappa of the holds", positive());
-  s.real("host.lab_map", 864000.0, "-", "calibrated t_lab / t_RPT (24 h <-> 0.1 s, docs/ucmct.md)", positive());
-  s.real("host.damping", 0.7, "-", "PFC local damping", in_range(0.0, 1.0));
-  s.real("host.dt_safety", 0.8, "-", "time step safety factor", in_range(1e-3, 1.0));
-  s.real("host.density_scale", 1.0, "-", "mass scaling for quasi-static runs", positive());
   // Short-term test: constant platen velocity (issue 5 item 2).
   s.boolean("short.run", true, "run the short-term test (else creep.peak_override gives sigma_peak)");
   s.real("short.platen_velocity", 0.25, "m/s", "top platen velocity of the short-term test", positive());

@@ -1,7 +1,8 @@
-// engine/driver_config.hpp: the material and host keys of the drivers' config schema
-// (engine/driver_schema.hpp, and the cases' schemas that reuse its keys) bound to a
-// simulation's law parameters and settings. One binding for every driver, so a key means
-// the same thing in rptdem_engine_run and in each case.
+// engine/driver_config.hpp: the sample, material and host keys of the drivers' config
+// schemas (engine/driver_schema.hpp, and the cases' schemas), declared once and bound to a
+// simulation's genesis, installation, law parameters and settings. One declaration and one
+// binding for every driver, so a key means the same thing in rptdem_engine_run and in each
+// case, and a key added here reaches all of them.
 #pragma once
 
 #include "engine/genesis.hpp"
@@ -10,10 +11,68 @@
 
 #include "rptdem/kinetics/presets.hpp"
 
+#include <cstdint>
 #include <string>
 #include <tuple>
 
 namespace rptdem::engine {
+
+/// The defaults a driver gives the keys of declare_bound_keys (the others are common).
+struct bound_key_defaults {
+  std::int64_t grow_steps = 5000;     ///< sample.grow_steps [steps]
+  std::int64_t settle_max = 200000;   ///< sample.settle_max [steps]
+  double lm_emod = 35e9;              ///< lm.emod [Pa]
+  double fj_emod = 35e9;              ///< fj.emod [Pa]
+  double sigma_c = 25e6;              ///< fj.sigma_c [Pa]
+  double sigma_c_sd = 5e6;            ///< fj.sigma_c_sd [Pa]
+  double coh = 60e6;                  ///< fj.coh [Pa]
+  double coh_sd = 12e6;               ///< fj.coh_sd [Pa]
+  double kappa = 1.0;                 ///< host.kappa [-]
+  double lab_map = 1.0;               ///< host.lab_map [-]
+  std::string kappa_doc = "RPT time scale dt_RPT/dt_DEM";
+  std::string lab_map_doc = "calibrated t_lab / t_RPT";
+};
+
+/// Declares the keys that configure_from, genesis_from and install_from read: sample.r_min
+/// .. sample.settle_max, lm.*, wall.mu, fj.*, hybrid.*, rpt.material, host.*. The sample size
+/// and the driver's own keys are the driver's to declare.
+inline void declare_bound_keys(io::schema& s, const bound_key_defaults& d) {
+  using namespace io::checks;
+  // Specimen and genesis (physics.md 6(a), 5.6 step 1).
+  s.real("sample.r_min", 2.5e-4, "m", "smallest grain radius", positive());
+  s.real("sample.r_max", 4.15e-4, "m", "largest grain radius", positive());
+  s.real("sample.porosity", 0.16, "-", "target porosity of the radius expansion", in_range(0.05, 0.9));
+  s.real("sample.density", 2750.0, "kg/m^3", "grain density", positive());
+  s.integer("sample.seed", 1, "-", "seed of the grain placement", non_negative());
+  s.real("sample.sigma0", 1e5, "Pa", "isotropic stress of equilibration before installation", positive());
+  s.integer("sample.grow_steps", d.grow_steps, "-", "steps of the radius expansion", positive());
+  s.integer("sample.settle_max", d.settle_max, "-", "step limit of each genesis equilibration", positive());
+  // Contact laws (physics.md 2, 3, 4).
+  s.real("lm.emod", d.lm_emod, "Pa", "LM effective modulus E*", positive());
+  s.real("lm.kratio", 2.0, "-", "LM stiffness ratio kn/ks", positive());
+  s.real("lm.mu", 0.6, "-", "LM Coulomb friction coefficient", non_negative());
+  s.real("wall.mu", 0.0, "-", "ball-wall (platen, side wall) friction coefficient", non_negative());
+  s.real("fj.emod", d.fj_emod, "Pa", "FJ effective modulus E*", positive());
+  s.real("fj.kratio", 2.0, "-", "FJ stiffness ratio", positive());
+  s.real("fj.sigma_c", d.sigma_c, "Pa", "FJ mean tensile strength", non_negative());
+  s.real("fj.sigma_c_sd", d.sigma_c_sd, "Pa", "FJ tensile strength standard deviation", non_negative());
+  s.real("fj.coh", d.coh, "Pa", "FJ mean cohesion", non_negative());
+  s.real("fj.coh_sd", d.coh_sd, "Pa", "FJ cohesion standard deviation", non_negative());
+  s.real("fj.phi_deg", 30.0, "deg", "FJ local friction angle", in_range(0.0, 89.9));
+  s.real("fj.mu", 0.6, "-", "FJ friction coefficient of unbonded elements", non_negative());
+  s.real("fj.g_install", 5e-5, "m", "installation gap g_i", non_negative());
+  s.real("hybrid.lm_fraction", 0.1, "-", "LM fraction r_LM of the installed contacts", in_range(0.0, 1.0));
+  s.integer("hybrid.seed", 1, "-", "seed of the law assignment and strength draws", non_negative());
+  s.real("hybrid.phi_bonded", 0.9, "-", "bonded share of the FJ interfaces", in_range(0.0, 1.0));
+  s.real("hybrid.phi_gapped", 0.0, "-", "gapped share of the FJ interfaces", in_range(0.0, 1.0));
+  s.string("rpt.material", "slate", "RPT parameter set (paper Table 1)", one_of({"slate", "pseudo_rock"}));
+  // Host and clocks (physics.md 1.6.5, 1.6.8, 5.2, 5.3).
+  s.real("host.kappa", d.kappa, "-", d.kappa_doc, positive());
+  s.real("host.lab_map", d.lab_map, "-", d.lab_map_doc, positive());
+  s.real("host.damping", 0.7, "-", "PFC local damping", in_range(0.0, 1.0));
+  s.real("host.dt_safety", 0.8, "-", "time step safety factor", in_range(1e-3, 1.0));
+  s.real("host.density_scale", 1.0, "-", "mass scaling for quasi-static runs", positive());
+}
 
 /// Sets the LM (law 0), wall and flat-joint (law 1) parameters and the host settings of s
 /// from the config c.

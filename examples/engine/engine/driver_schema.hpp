@@ -3,6 +3,7 @@
 // unit and a check, so a bad value is an error naming the key (io/config.hpp).
 #pragma once
 
+#include "engine/driver_config.hpp"
 #include "io/config.hpp"
 
 namespace rptdem::engine {
@@ -14,37 +15,7 @@ inline io::schema driver_schema() {
   s.real("sample.width", 0.01, "m", "box width (x)", positive());
   s.real("sample.height", 0.02, "m", "box height (y, the loading axis)", positive());
   s.real("sample.depth", 0.01, "m", "box depth (z, 3D only)", positive());
-  s.real("sample.r_min", 2.5e-4, "m", "smallest grain radius", positive());
-  s.real("sample.r_max", 4.15e-4, "m", "largest grain radius", positive());
-  s.real("sample.porosity", 0.16, "-", "target porosity of the radius expansion", in_range(0.05, 0.9));
-  s.real("sample.density", 2750.0, "kg/m^3", "grain density", positive());
-  s.integer("sample.seed", 1, "-", "seed of the grain placement", non_negative());
-  s.real("sample.sigma0", 1e5, "Pa", "isotropic stress of equilibration before installation", positive());
-  s.integer("sample.grow_steps", 5000, "-", "steps of the radius expansion", positive());
-  s.integer("sample.settle_max", 200000, "-", "step limit of each genesis equilibration", positive());
-  s.real("lm.emod", 35e9, "Pa", "LM effective modulus E*", positive());
-  s.real("lm.kratio", 2.0, "-", "LM stiffness ratio kn/ks", positive());
-  s.real("lm.mu", 0.6, "-", "LM Coulomb friction coefficient", non_negative());
-  s.real("wall.mu", 0.0, "-", "ball-wall friction coefficient", non_negative());
-  s.real("fj.emod", 35e9, "Pa", "FJ effective modulus E*", positive());
-  s.real("fj.kratio", 2.0, "-", "FJ stiffness ratio", positive());
-  s.real("fj.sigma_c", 25e6, "Pa", "FJ mean tensile strength", non_negative());
-  s.real("fj.sigma_c_sd", 5e6, "Pa", "FJ tensile strength standard deviation", non_negative());
-  s.real("fj.coh", 60e6, "Pa", "FJ mean cohesion", non_negative());
-  s.real("fj.coh_sd", 12e6, "Pa", "FJ cohesion standard deviation", non_negative());
-  s.real("fj.phi_deg", 30.0, "deg", "FJ local friction angle", in_range(0.0, 89.9));
-  s.real("fj.mu", 0.6, "-", "FJ friction coefficient of unbonded elements", non_negative());
-  s.real("fj.g_install", 5e-5, "m", "installation gap g_i", non_negative());
-  s.real("hybrid.lm_fraction", 0.1, "-", "LM fraction r_LM of the installed contacts", in_range(0.0, 1.0));
-  s.integer("hybrid.seed", 1, "-", "seed of the law assignment and strength draws", non_negative());
-  s.real("hybrid.phi_bonded", 0.9, "-", "bonded share of the FJ interfaces", in_range(0.0, 1.0));
-  s.real("hybrid.phi_gapped", 0.0, "-", "gapped share of the FJ interfaces", in_range(0.0, 1.0));
-  s.string("rpt.material", "slate", "RPT parameter set (paper Table 1)", one_of({"slate", "pseudo_rock"}));
-  s.real("host.kappa", 1.0, "-", "RPT time scale dt_RPT/dt_DEM", positive());
-  s.real("host.lab_map", 1.0, "-", "calibrated t_lab / t_DEM", positive());
-  s.real("host.damping", 0.7, "-", "PFC local damping", in_range(0.0, 1.0));
-  s.real("host.dt_safety", 0.8, "-", "time step safety factor", in_range(1e-3, 1.0));
-  s.real("host.density_scale", 1.0, "-", "mass scaling for quasi-static runs", positive());
+  declare_bound_keys(s, {});  // sample, laws, hybrid, RPT set, host (engine/driver_config.hpp)
   s.real("load.confinement", 1e5, "Pa", "lateral servo stress during loading", non_negative());
   s.real_array("load.stress", {2e6, 4e6}, "Pa", "axial servo stress of each creep stage", positive());
   s.real("load.stage_lab_h", 0.0, "h", "lab duration of each stage (0: use load.stage_steps)", non_negative());
