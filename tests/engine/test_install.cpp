@@ -2,36 +2,21 @@
 // is exact, types follow phi_B, and an installed sample at rest stays at rest.
 #include <doctest/doctest.h>
 
-#include "engine/genesis.hpp"
-#include "engine/install.hpp"
-#include "rptdem/contact/flat_joint.hpp"
-#include "rptdem/contact/linear.hpp"
-#include "rptdem/kinetics/presets.hpp"
+#include "bonded_sample.hpp"
 
 #include <cmath>
 
 using namespace rptdem;
-using hyb2 = engine::simulation<2, linear_model<2>, flat_joint_model<2, 2>>;
+using test::hyb2;
 
 namespace {
+// The shared test material (bonded_sample.hpp) with stronger bonds and RPT in real time.
 void material(hyb2& s) {
-  auto& lm = std::get<0>(s.params);
-  lm.emod = 1e9;
-  lm.kratio = 2.0;
-  lm.mu = 0.6;
-  lm.rpt = presets::slate();
-  s.wall_params = lm;
-  s.wall_params.mu = 0.0;
+  test::material(s);
   auto& fj = std::get<1>(s.params);
-  fj.emod = 1e9;
-  fj.kratio = 2.0;
   fj.sigma_c = 2e6;
   fj.coh = 5e6;
-  fj.phi_deg = 30.0;
-  fj.mu = 0.6;
-  fj.g_install = 2e-5;
-  fj.rpt = presets::slate();
-  s.settings.density = 2500.0;
+  s.settings.kappa = 1.0;
 }
 engine::genesis_spec<2> small_box() {
   engine::genesis_spec<2> g;
