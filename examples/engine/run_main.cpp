@@ -206,22 +206,14 @@ int run(const io::config& cfg, const io::cli_options& opt) {
 
 int main(int argc, char** argv) {
   const auto schema = engine::driver_schema();
-  const auto cl = io::parse_cli(argc, argv,
-                                {.program = "rptdem_engine_run",
-                                 .description = "Bonded sample on the rptdem example engine: "
-                                                "genesis, hybrid installation, creep stages.",
-                                 .default_out = "out/engine_run",
-                                 .keys = &schema});
-  if (cl.should_exit) {
-    (cl.exit_code ? std::cerr : std::cout) << cl.message;
-    return cl.exit_code;
-  }
-  try {
-    if (cl.options.threads > 0) omp_set_num_threads(cl.options.threads);
-    const io::config cfg = io::config::resolve(schema, cl.options.sources());
-    return cfg.get<int>("run.dim") == 2 ? run<2>(cfg, cl.options) : run<3>(cfg, cl.options);
-  } catch (const std::exception& e) {
-    std::cerr << "rptdem_engine_run: " << e.what() << "\n";
-    return 1;
-  }
+  return io::run_cli(argc, argv,
+                     {.program = "rptdem_engine_run",
+                      .description = "Bonded sample on the rptdem example engine: "
+                                     "genesis, hybrid installation, creep stages.",
+                      .default_out = "out/engine_run",
+                      .keys = &schema},
+                     [](const io::config& cfg, const io::cli_options& opt) {
+                       if (opt.threads > 0) omp_set_num_threads(opt.threads);
+                       return cfg.get<int>("run.dim") == 2 ? run<2>(cfg, opt) : run<3>(cfg, opt);
+                     });
 }

@@ -635,24 +635,16 @@ int run(const io::config& cfg, const io::cli_options& opt) {
 
 int main(int argc, char** argv) {
   const auto schema = ucmct::make_schema();
-  const auto cl = io::parse_cli(argc, argv,
-                                {.program = "rptdem_ucmct",
-                                 .description = "UCMCT on slate (physics.md 6(a)): genesis, "
-                                                "short-term test, multistage creep to failure.",
-                                 .default_out = "out/ucmct",
-                                 .keys = &schema});
-  if (cl.should_exit) {
-    (cl.exit_code ? std::cerr : std::cout) << cl.message;
-    return cl.exit_code;
-  }
-  try {
-    const io::config cfg = io::config::resolve(schema, cl.options.sources());
-    omp_set_num_threads(cl.options.threads > 0
-                            ? cl.options.threads
-                            : static_cast<int>(cfg.get<std::int64_t>("output.threads_hint")));
-    return run(cfg, cl.options);
-  } catch (const std::exception& e) {
-    std::cerr << "rptdem_ucmct: " << e.what() << "\n";
-    return 1;
-  }
+  return io::run_cli(argc, argv,
+                     {.program = "rptdem_ucmct",
+                      .description = "UCMCT on slate (physics.md 6(a)): genesis, "
+                                     "short-term test, multistage creep to failure.",
+                      .default_out = "out/ucmct",
+                      .keys = &schema},
+                     [](const io::config& cfg, const io::cli_options& opt) {
+                       omp_set_num_threads(opt.threads > 0 ? opt.threads
+                                                           : static_cast<int>(cfg.get<std::int64_t>(
+                                                                 "output.threads_hint")));
+                       return run(cfg, opt);
+                     });
 }

@@ -105,3 +105,35 @@ TEST_CASE("cli: errors are clear and name the argument") {
     CHECK(r.message.find("--help") != std::string::npos);
   }
 }
+
+TEST_CASE("run_cli: resolves the config, runs the body, turns exceptions into exit code 1") {
+  schema s;
+  s.real("sample.width", 0.05, "m", "specimen width", checks::positive());
+  const cli_info info{.program = "prog", .keys = &s};
+  auto run = [&](std::vector<std::string> args, int body_rc, bool body_throws, double& seen) {
+    args.insert(args.begin(), "prog");
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    return run_cli(static_cast<int>(argv.size()), argv.data(), info,
+                   [&](const config& c, const cli_options&) {
+                     seen = c.get<double>("sample.width");
+                     if (body_throws) throw std::runtime_error("body failed");
+                     return body_rc;
+                   });
+  };
+  double seen = 0.0;
+  CHECK(run({"--set", "sample.width=0.02"}, 7, false, seen) == 7);  // the body's code passes
+  CHECK(seen == 0.02);
+  seen = 0.0;
+  CHECK(run({"--help"}, 7, false, seen) == 0);                      // printed, body not run
+  CHECK(seen == 0.0);
+  const int usage = parse({"--bogus"}, info).exit_code;              // usage error: the parser's code
+  CHECK(usage != 0);
+  CHECK(run({"--bogus"}, 7, false, seen) == usage);
+  CHECK(run({"--set", "sample.width=-1"}, 7, false, seen) == 1);    // a bad value, named
+  CHECK(seen == 0.0);
+  CHECK(run({}, 7, true, seen) == 1);                               // the body threw
+  CHECK(seen == 0.05);
+  CHECK_THROWS_AS(run_cli(0, nullptr, {.program = "prog"}, [](const config&, const cli_options&) { return 0; }),
+                  std::logic_error);
+}

@@ -4,19 +4,20 @@
 //          [--restart FILE] [--threads N] [--quiet] [--keys] [--help]
 //
 //     int main(int argc, char** argv) {
-//       auto cl = rptdem::io::parse_cli(argc, argv, {.program = "ucmct",
-//                                                   .description = "UCMCT on slate",
-//                                                   .default_out = "out/ucmct",
-//                                                   .keys = &my_schema});
-//       if (cl.should_exit) { (cl.exit_code ? std::cerr : std::cout) << cl.message; return cl.exit_code; }
-//       auto cfg = rptdem::io::config::resolve(my_schema, cl.options.sources());
-//       ...
+//       const auto schema = my_schema();
+//       return rptdem::io::run_cli(argc, argv, {.program = "ucmct",
+//                                               .description = "UCMCT on slate",
+//                                               .default_out = "out/ucmct",
+//                                               .keys = &schema},
+//                                  [](const rptdem::io::config& cfg,
+//                                     const rptdem::io::cli_options& opt) { ...; return 0; });
 //     }
 #pragma once
 
 #include "io/config.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,5 +60,12 @@ struct cli_result {
 /// should_exit, exit_code 2 and a message that names the offending argument and ends with
 /// "Run with --help for more information.".
 cli_result parse_cli(int argc, const char* const* argv, const cli_info& info = {});
+
+/// A whole program's main: parses argv (printing --help, --keys or a usage error and
+/// returning its exit code), resolves the config of info.keys (required) from the options,
+/// runs body and returns its exit code; an exception from resolving or from body is printed
+/// as "PROGRAM: what" on stderr and gives exit code 1.
+int run_cli(int argc, const char* const* argv, const cli_info& info,
+            const std::function<int(const config&, const cli_options&)>& body);
 
 }  // namespace rptdem::io

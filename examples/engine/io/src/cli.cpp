@@ -3,7 +3,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace rptdem::io {
 
@@ -71,6 +73,23 @@ cli_result parse_cli(int argc, const char* const* argv, const cli_info& info) {
     r.message = info.keys->describe();
   }
   return r;
+}
+
+int run_cli(int argc, const char* const* argv, const cli_info& info,
+            const std::function<int(const config&, const cli_options&)>& body) {
+  if (info.keys == nullptr) throw std::logic_error("run_cli: cli_info::keys (the schema) is required");
+  const auto cl = parse_cli(argc, argv, info);
+  if (cl.should_exit) {
+    (cl.exit_code ? std::cerr : std::cout) << cl.message;
+    return cl.exit_code;
+  }
+  try {
+    const config cfg = config::resolve(*info.keys, cl.options.sources());
+    return body(cfg, cl.options);
+  } catch (const std::exception& e) {
+    std::cerr << info.program << ": " << e.what() << "\n";
+    return 1;
+  }
 }
 
 }  // namespace rptdem::io
