@@ -47,10 +47,9 @@ struct kappa_adapt {
 
   /// The next kappa from the current one and the window's mean utilisation.
   double next(double kappa, double mean_utilisation) const {
-    double k = kappa;
-    if (mean_utilisation > 1.0) k = kappa / factor;
-    else if (mean_utilisation < low) k = kappa * factor;
-    return k < kappa_min ? kappa_min : (k > kappa_max ? kappa_max : k);
+    if (mean_utilisation > 1.0) return clamp(kappa / factor);
+    if (mean_utilisation < low) return clamp(kappa * factor);
+    return clamp(kappa);
   }
 
   /// Clamps a starting kappa into the bounds.
