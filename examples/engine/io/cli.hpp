@@ -57,7 +57,8 @@ struct cli_result {
 
 /// Parses argv. Errors (unknown option, missing argument, `--set` without '=' or with an
 /// empty key, `--threads` not a positive integer, stray positional arguments) give
-/// should_exit, exit_code 2 and a message that names the offending argument and ends with
+/// should_exit, a non-zero exit_code (CLI11's code for the kind of error, e.g. 109 for an
+/// unknown option) and a message that names the offending argument and ends with
 /// "Run with --help for more information.".
 cli_result parse_cli(int argc, const char* const* argv, const cli_info& info = {});
 
