@@ -93,6 +93,9 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
 
 struct short_term_result {
   double sigma_peak = 0.0, eps_peak = 0.0, E = 0.0, nu = 0.0, ru_at_peak = 0.0;
+  double v_at_peak = 0.0;  ///< platen speed in force at the peak [m/s]
+  double v_fit = 0.0;      ///< platen speed of the rows E and nu are fitted on [m/s]
+  double t_lab_s = 0.0;    ///< lab duration of the test [s]
   double nu_walls = 0.0;  ///< nu from the side-wall positions instead of the grains
   std::uint64_t steps = 0;
   double wall_s = 0.0;
@@ -100,7 +103,7 @@ struct short_term_result {
 };
 
 /// The short-term test on a copy of the installed sample (issue 5 item 2).
-short_term_result short_term(sim_t s, engine::box<Dim> b, const io::config& cfg,
+short_term_result short_term(sim_t s, engine::box<Dim> b, std::uint64_t bonds, const io::config& cfg,
                              const std::filesystem::path& dir, io::progress& prog) {
   const auto w0 = std::chrono::steady_clock::now();
   // A lab strength test lasts minutes, not the hours a creep kappa would map it to.
@@ -119,20 +122,38 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, const io::config& cfg,
   Eigen::Matrix2d region_eps = Eigen::Matrix2d::Zero();
   rec.add("region_axial_strain", [&region_eps](const sim_t&) { return region_eps(1, 1); });
   rec.add("region_lateral_strain", [&region_eps](const sim_t&) { return region_eps(0, 0); });
+  // Quasi-static loading, cheaply: the platen runs at short.platen_velocity while the sample
+  // is elastic and at short.v_slow from the first broken bond on. Damage is what the loading
+  // rate changes: at a constant speed the peak of the quick sample is 102.7 MPa at 0.25 m/s,
+  // 86.7 at 0.05 and 84.5 at 0.02 (docs/ucmct.md), while E is 40.0 +- 0.1 GPa at all three.
+  // An R_u controller (the creep holds' rule) did not help: R_u sits at 3e-4 to 1e-3 at any
+  // speed in the elastic part, so it held the platen at its floor there.
+  const double v_fast = cfg.get<double>("short.platen_velocity");
+  const double v_slow = std::min(v_fast, cfg.get<double>("short.v_slow"));
+  const double slow_after = cfg.get<double>("short.slow_after_broken") * static_cast<double>(bonds);
+  double v_now = v_fast;
+  rec.add("platen_velocity_m_s", [&v_now](const sim_t&) { return v_now; });
   rec.open(out);
   rec.row(s);
-  std::vector<double> eps, sig, lat, reps, rlat;
-  double peak = 0.0, eps_at_peak = 0.0, ru_at_peak = 0.0;
+  std::vector<double> eps, sig, lat, reps, rlat, vel;
+  double peak = 0.0, eps_at_peak = 0.0, ru_at_peak = 0.0, v_at_peak = 0.0;
+  std::uint64_t cracks_at_peak = 0;  // a failure peak breaks bonds; a wave crest does not
   const double drop = cfg.get<double>("short.post_peak_drop");
   const double max_strain = cfg.get<double>("short.max_strain");
   engine::protocol<sim_t> pr;
   engine::stage<sim_t> st;
   st.name = "short-term";
-  st.axes.push_back({b.group[face_top], 1, engine::drive::velocity,
-                     -cfg.get<double>("short.platen_velocity")});
+  st.axes.push_back({b.group[face_top], 1, engine::drive::velocity, -v_now});
   st.axes.push_back({b.group[face_bottom], 1, engine::drive::fixed});
   lateral_servo(st, b, cfg.get<double>("short.confinement"));
-  st.on_step = [&b](sim_t& x, double) { b.update_areas(x); };
+  const std::uint32_t top_group = b.group[face_top];
+  st.on_step = [&](sim_t& x, double) {
+    b.update_areas(x);
+    if (v_now != v_slow && static_cast<double>(x.cracks_tension + x.cracks_shear) >= std::max(1.0, slow_after)) {
+      v_now = v_slow;
+      x.groups.at(top_group).axis.at(1).velocity = -v_now;
+    }
+  };
   st.check_every = 20;
   st.until = [&](sim_t& x) {
     const double e = b.strain(x, 1), q = b.stress(x, face_top);
@@ -140,8 +161,10 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, const io::config& cfg,
       peak = q;
       eps_at_peak = e;
       ru_at_peak = x.unbalanced_ratio();
+      v_at_peak = v_now;
+      cracks_at_peak = x.cracks_tension + x.cracks_shear;
     }
-    return (e > eps_at_peak && q < (1.0 - drop) * peak && peak > 0.0) || e > max_strain;
+    return (e > eps_at_peak && q < (1.0 - drop) * peak && cracks_at_peak > 0) || e > max_strain;
   };
   pr.stages.push_back(st);
   const auto every = static_cast<std::uint64_t>(cfg.get<std::int64_t>("short.record_every"));
@@ -155,6 +178,7 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, const io::config& cfg,
       lat.push_back(b.strain(s, 0));
       reps.push_back(region_eps(1, 1));
       rlat.push_back(region_eps(0, 0));
+      vel.push_back(v_now);
       prog.update({.stage = "short-term", .fraction = std::min(1.0, eps.back() / max_strain),
                    .strain = eps.back(),
                    .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
@@ -165,17 +189,30 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, const io::config& cfg,
   r.sigma_peak = peak;
   r.eps_peak = eps_at_peak;
   r.ru_at_peak = ru_at_peak;
+  r.v_at_peak = v_at_peak;
+  r.t_lab_s = s.t_lab();
   // Moduli from the pre-peak rows between fit_lo and fit_hi of sigma_peak.
+  // The rows of one platen speed only: the switch to the slow speed sheds the fast part's
+  // inertial overstress, a kink that a fit across it reads as a 3 % softer modulus. The fast
+  // rows if at least 5 lie in the range, else the slow ones.
   std::vector<double> fe, fs, fl, fre, frl;
   const double lo = cfg.get<double>("short.fit_lo") * peak, hi = cfg.get<double>("short.fit_hi") * peak;
-  for (std::size_t i = 0; i < eps.size() && eps[i] <= eps_at_peak; ++i)
-    if (sig[i] >= lo && sig[i] <= hi) {
+  auto in_fit = [&](std::size_t i) {
+    return eps[i] <= eps_at_peak && sig[i] >= lo && sig[i] <= hi;
+  };
+  std::size_t n_fast = 0;
+  for (std::size_t i = 0; i < eps.size(); ++i)
+    if (in_fit(i) && vel[i] == v_fast) ++n_fast;
+  const double v_fit = n_fast >= 5 ? v_fast : v_slow;
+  for (std::size_t i = 0; i < eps.size(); ++i)
+    if (in_fit(i) && vel[i] == v_fit) {
       fe.push_back(eps[i]);
       fs.push_back(sig[i]);
       fl.push_back(lat[i]);
       fre.push_back(reps[i]);
       frl.push_back(rlat[i]);
     }
+  r.v_fit = v_fit;
   r.E = slope(fe, fs);
   r.nu = -slope(fre, frl);     // lateral strain is compression positive: expansion < 0
   r.nu_walls = -slope(fe, fl);
@@ -209,7 +246,7 @@ struct stage_record {
 // Checkpoint of the creep phase: kind tag, and the layout of this program's payload around
 // the engine's state (the file's host version is the engine's, which engine::load reads).
 constexpr const char* checkpoint_kind = "rptdem-ucmct2d-creep";
-constexpr std::uint32_t ucmct_payload_version = 2;  // 2: rate_watch keeps above_since
+constexpr std::uint32_t ucmct_payload_version = 3;  // 2: rate_watch above_since; 3: short-term speed, rate_watch floor
 constexpr int exit_stopped = 3;  ///< checkpoint.stop_after reached (a testing aid)
 
 std::string show(const io::value& v) {
@@ -275,7 +312,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   // One list of fields for the writer and the reader, so they cannot get out of step.
   auto sample_fields = [&](auto&& f) {
     f(st.sigma_peak); f(st.eps_peak); f(st.E); f(st.nu); f(st.ru_at_peak); f(st.nu_walls);
-    f(st.steps); f(st.wall_s); f(st.ran);
+    f(st.v_at_peak); f(st.v_fit); f(st.t_lab_s); f(st.steps); f(st.wall_s); f(st.ran);
     f(gr.grains); f(gr.porosity); f(gr.steps); f(gr.static_reached); f(gr.stress_error);
     f(ir.candidates); f(ir.lm); f(ir.bonded); f(ir.gapped); f(ir.slit);
     f(genesis_wall); f(dt0);
@@ -348,7 +385,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
 
     // Short-term test on a copy, so the creep stages start from the same installed sample.
     if (cfg.get<bool>("short.run")) {
-      st = short_term(s, b, cfg, out.root / "short_term", prog);
+      st = short_term(s, b, ir.bonded, cfg, out.root / "short_term", prog);
       prog.message("short-term: sigma_peak " + io::format_double(st.sigma_peak * 1e-6) + " MPa at " +
                    io::format_double(st.eps_peak * 100) + " %, E " + io::format_double(st.E * 1e-9) +
                    " GPa, nu " + io::format_double(st.nu));
@@ -369,6 +406,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   const double fail_ratio = cfg.get<double>("creep.fail_stress_ratio");
   const double fail_share = cfg.get<double>("creep.fail_stress_share");
   const double fail_rate = cfg.get<double>("creep.fail_rate_factor");
+  const double fail_rate_strain = cfg.get<double>("creep.fail_rate_min_strain");
   const auto extend = cfg.get<std::int64_t>("creep.last_stage_extend");
   // Steps of a hold (1.6.8: steps = t_RPT / (kappa dt)), for the servo criterion.
   const double kappa_hold = cfg.get<double>("host.kappa");
@@ -445,7 +483,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
       x.prepare();
       low_stress_steps = 0;
       held = false;
-      watch = std::make_unique<engine::rate_watch>(0.02 * stage_s * ext / 3600.0, fail_rate);
+      watch = std::make_unique<engine::rate_watch>(0.02 * stage_s * ext / 3600.0, fail_rate, fail_rate_strain);
     };
     c.check_every = 50;
     c.until = [&, tgt, ext](sim_t& x) {
@@ -607,6 +645,9 @@ int run(const io::config& cfg, const io::cli_options& opt) {
                      {"poisson_ratio", st.nu},
                      {"poisson_ratio_walls", st.nu_walls},
                      {"unbalanced_ratio_at_peak", st.ru_at_peak},
+                     {"platen_velocity_at_peak_m_s", st.v_at_peak},
+                     {"platen_velocity_of_modulus_fit_m_s", st.v_fit},
+                     {"lab_duration_s", st.t_lab_s},
                      {"steps", st.steps},
                      {"wall_time_s", st.wall_s}};
   j["time_map"] = {{"kappa", kappa_hold},

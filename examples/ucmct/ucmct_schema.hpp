@@ -21,20 +21,22 @@ inline rptdem::io::schema make_schema() {
           .settle_max = 40000,
           .lm_emod = 52e9,
           .fj_emod = 52e9,
-          .sigma_c = 41.9e6,
-          .sigma_c_sd = 8.38e6,
-          .coh = 100.6e6,
-          .coh_sd = 20.12e6,
-          .kappa = 1000.0,
-          .lab_map = 864000.0,
+          .sigma_c = 50.7e6,
+          .sigma_c_sd = 10.14e6,
+          .coh = 121.7e6,
+          .coh_sd = 24.34e6,
+          .kappa = 1e8,
+          .lab_map = 144.0,
           .kappa_doc = "RPT time scale dt_RPT / dt_DEM (numerical acceleration); the upper bound "
                        "of the adaptive kappa of the holds",
-          .lab_map_doc = "calibrated t_lab / t_RPT (24 h <-> 0.1 s, docs/ucmct.md)"});
+          .lab_map_doc = "calibrated t_lab / t_RPT (24 h <-> 600 s, docs/ucmct.md)"});
   s.real("sample.kappa", 1.0, "-", "RPT time scale during genesis (preparation, not creep)", positive());
   s.real("sample.servo_v_max", 1.0, "m/s", "wall servo speed limit of the genesis equilibration", positive());
   // Short-term test: constant platen velocity (issue 5 item 2).
   s.boolean("short.run", true, "run the short-term test (else creep.peak_override gives sigma_peak)");
-  s.real("short.platen_velocity", 0.25, "m/s", "top platen velocity of the short-term test", positive());
+  s.real("short.platen_velocity", 0.25, "m/s", "top platen velocity of the short-term test while it is elastic (until short.slow_after_broken)", positive());
+  s.real("short.slow_after_broken", 0.01, "-", "share of the installed bonds broken before the platen slows to short.v_slow (0: at the first)", in_range(0.0, 1.0));
+  s.real("short.v_slow", 0.05, "m/s", "top platen velocity once short.slow_after_broken of the bonds are broken (quasi-static near the peak; docs/ucmct.md)", positive());
   s.real("short.kappa", 1.0, "-", "RPT time scale of the short-term test (lasts seconds of lab time)", positive());
   s.real("short.confinement", 1e5, "Pa", "lateral servo stress (near-free faces)", non_negative());
   s.real("short.post_peak_drop", 0.15, "-", "end the test when stress falls this share below the peak", in_range(0.01, 0.99));
@@ -46,7 +48,7 @@ inline rptdem::io::schema make_schema() {
   s.real_array("creep.ratios", {0.5, 0.6, 0.7, 0.8, 0.9}, "-", "stage stress / sigma_peak", positive());
   s.real("creep.stage_lab_h", 24.0, "h", "lab duration of each stage", positive());
   s.integer("creep.ramp_steps", 4000, "-", "steps of a load step per 0.1 sigma_peak of load increment (constant loading rate; at least this many)", positive());
-  s.real("creep.ramp_kappa", 1.0, "-", "RPT time scale during load steps (a 0.1 sigma_peak load step lasts ramp_steps x ramp_kappa x dt x lab_map of lab time)", positive());
+  s.real("creep.ramp_kappa", 100.0, "-", "RPT time scale during load steps (a 0.1 sigma_peak load step lasts ramp_steps x ramp_kappa x dt x lab_map of lab time)", positive());
   s.real("creep.servo_v_max", 2.0, "m/s", "platen servo speed limit", positive());
   s.real("creep.confinement", 1e5, "Pa", "lateral servo stress during creep", non_negative());
   s.real("creep.peak_override", 0.0, "Pa", "> 0: sigma_peak used when short.run is false", non_negative());
@@ -56,6 +58,7 @@ inline rptdem::io::schema make_schema() {
   s.real("creep.adapt_servo_tol", 0.005, "-", "quasi-static limit on the platen stress error during holds (5.4: 0.5 %)", positive());
   s.integer("creep.adapt_every", 200, "-", "steps per adaptive-kappa decision", positive());
   s.real("creep.fail_rate_factor", 100.0, "-", "failure when the smoothed rate > factor x the stage minimum and rising (5.6 4(i)); 0 = off", non_negative());
+  s.real("creep.fail_rate_min_strain", 1e-5, "-", "... and the strain increase over the rate window exceeds this (near-steady creep: the minimum rate is noise, 100 x noise is not a tertiary)", non_negative());
   s.real("creep.fail_strain_factor", 2.0, "-", "failure when strain > factor x peak strain (5.6 4(iii))", positive());
   s.real("creep.fail_stress_ratio", 0.9, "-", "servo failure: stress below this share of target ...", in_range(0.0, 1.0));
   s.real("creep.fail_stress_share", 0.002, "-", "... for more than this share of the stage (5.4)", in_range(0.0, 1.0));
@@ -66,7 +69,7 @@ inline rptdem::io::schema make_schema() {
   s.integer("checkpoint.stop_after", 0, "-", "testing aid: exit with code 3 right after writing this many checkpoints in this process (0 = never)", non_negative());
   // Output.
   s.integer("output.record_every", 20, "-", "history row interval of the creep stages [steps]", positive());
-  s.integer("output.threads_hint", 1, "-", "threads when --threads is not given (1: fastest on a shared machine)", positive());
+  s.integer("output.threads_hint", 2, "-", "threads when --threads is not given (results do not depend on it; 1 is faster on a machine busy with other work)", positive());
   return s;
 }
 

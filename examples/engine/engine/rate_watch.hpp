@@ -3,7 +3,10 @@
 // accelerating". The rate is the secant over a trailing window in lab time (physics.md 7 smooths
 // over 2 % of the stage duration). A burst of bond breaks is a step in strain, so the secant
 // over it is a plateau one window long that then falls; a tertiary keeps rising. Hence the
-// criterion: above factor x the minimum for at least one full window, and still rising.
+// criterion: above factor x the minimum for at least one full window, and still rising. In a
+// near-steady secondary the windowed strain increase is at the level of the strain noise, so
+// the minimum can be almost zero and noise a hundred times it: a window counts as above only
+// when its strain increase also exceeds `strain_floor`.
 #pragma once
 
 #include <cmath>
@@ -16,8 +19,10 @@ namespace rptdem::engine {
 
 class rate_watch {
  public:
-  /// window: trailing window [time unit of add()]; factor: failure when rate > factor x min.
-  rate_watch(double window, double factor) : window_(window), factor_(factor) {}
+  /// window: trailing window [time unit of add()]; factor: failure when rate > factor x min;
+  /// strain_floor: the least strain increase over a window that can count as above [-].
+  rate_watch(double window, double factor, double strain_floor = 0.0)
+      : window_(window), factor_(factor), floor_(strain_floor) {}
 
   /// Adds a sample (t increasing) and returns true when the rate criterion holds.
   bool add(double t, double strain) {
@@ -30,7 +35,7 @@ class rate_watch {
     rate_ = rate;
     if (rate > 0.0 && rate < min_) min_ = rate;
     const bool above = factor_ > 0.0 && min_ < std::numeric_limits<double>::infinity() &&
-                       rate > factor_ * min_;
+                       rate > factor_ * min_ && strain - a.strain > floor_;
     if (!above) above_since_ = std::numeric_limits<double>::quiet_NaN();
     else if (std::isnan(above_since_)) above_since_ = t;
     return above && t - above_since_ >= window_ && rate > previous;
@@ -43,12 +48,12 @@ class rate_watch {
   /// stage restarted mid-way keeps its window and minimum and trips at the same sample.
   template <class W>
   void save(W& w) const {
-    w.put(window_); w.put(factor_); w.put(rate_); w.put(min_); w.put(above_since_);
+    w.put(window_); w.put(factor_); w.put(floor_); w.put(rate_); w.put(min_); w.put(above_since_);
     w.put(std::vector<sample>(samples_.begin(), samples_.end()));
   }
   template <class R>
   void load(R& r) {
-    r.get(window_); r.get(factor_); r.get(rate_); r.get(min_); r.get(above_since_);
+    r.get(window_); r.get(factor_); r.get(floor_); r.get(rate_); r.get(min_); r.get(above_since_);
     std::vector<sample> v;
     r.get(v);
     samples_.assign(v.begin(), v.end());
@@ -58,7 +63,7 @@ class rate_watch {
   struct sample {
     double t, strain;
   };
-  double window_, factor_;
+  double window_, factor_, floor_;
   std::deque<sample> samples_;
   double rate_ = std::numeric_limits<double>::quiet_NaN();
   double min_ = std::numeric_limits<double>::infinity();
