@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the main example end to end: the paper's first case, the uniaxial compression
-# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; about 10
-# minutes on one core), then checks its creep signatures. Results in out/ucmct/
+# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; about 18
+# minutes on two cores), then checks its creep signatures. Results in out/ucmct/
 # (override with RPTDEM_OUT). Installs what is missing, builds, runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,9 +1,10 @@
 // rptdem_ucmct: the paper's first case, the uniaxial compression multistage creep test on
 // slate (physics.md 6(a); protocol 5.6; clocks 1.6.5 / 1.6.8; acceptance 7.2), on the
 // example engine. One genesis + hybrid LM/FJ installation; a copy of the installed sample
-// runs the short-term test (constant platen velocity) that measures sigma_peak, E and nu;
-// the original then runs the creep stages at fractions of that measured sigma_peak, each a
-// ramp plus a hold of creep.stage_lab_h of lab time, stopping at creep failure.
+// runs the short-term test (platen fast while elastic, slow near the peak) that measures
+// sigma_peak, E and nu; the original then runs the creep stages at fractions of that
+// measured sigma_peak, each a ramp plus a hold of creep.stage_lab_h of lab time, stopping at
+// creep failure.
 //   rptdem_ucmct --config examples/ucmct/ucmct.toml --preset quick --out out/ucmct_quick
 // A killed run resumes from its last creep checkpoint (DIR/restart.ckpt) with the same options
 // plus --restart out/ucmct_quick/restart.ckpt.
@@ -103,8 +104,9 @@ struct short_term_result {
 };
 
 /// The short-term test on a copy of the installed sample (issue 5 item 2).
-short_term_result short_term(sim_t s, engine::box<Dim> b, std::uint64_t bonds, const io::config& cfg,
-                             const std::filesystem::path& dir, io::progress& prog) {
+short_term_result short_term(sim_t s, engine::box<Dim> b, std::uint64_t bonds,
+                             const io::config& cfg, const std::filesystem::path& dir,
+                             io::progress& prog) {
   const auto w0 = std::chrono::steady_clock::now();
   // A lab strength test lasts minutes, not the hours a creep kappa would map it to.
   s.settings.kappa = cfg.get<double>("short.kappa");
@@ -149,7 +151,8 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, std::uint64_t bonds, c
   const std::uint32_t top_group = b.group[face_top];
   st.on_step = [&](sim_t& x, double) {
     b.update_areas(x);
-    if (v_now != v_slow && static_cast<double>(x.cracks_tension + x.cracks_shear) >= std::max(1.0, slow_after)) {
+    const auto broken = static_cast<double>(x.cracks_tension + x.cracks_shear);
+    if (v_now != v_slow && broken >= std::max(1.0, slow_after)) {
       v_now = v_slow;
       x.groups.at(top_group).axis.at(1).velocity = -v_now;
     }
@@ -246,7 +249,8 @@ struct stage_record {
 // Checkpoint of the creep phase: kind tag, and the layout of this program's payload around
 // the engine's state (the file's host version is the engine's, which engine::load reads).
 constexpr const char* checkpoint_kind = "rptdem-ucmct2d-creep";
-constexpr std::uint32_t ucmct_payload_version = 3;  // 2: rate_watch above_since; 3: short-term speed, rate_watch floor
+// 2: rate_watch keeps above_since; 3: short-term speeds, rate_watch strain floor.
+constexpr std::uint32_t ucmct_payload_version = 3;
 constexpr int exit_stopped = 3;  ///< checkpoint.stop_after reached (a testing aid)
 
 std::string show(const io::value& v) {
@@ -483,7 +487,8 @@ int run(const io::config& cfg, const io::cli_options& opt) {
       x.prepare();
       low_stress_steps = 0;
       held = false;
-      watch = std::make_unique<engine::rate_watch>(0.02 * stage_s * ext / 3600.0, fail_rate, fail_rate_strain);
+      watch = std::make_unique<engine::rate_watch>(0.02 * stage_s * ext / 3600.0, fail_rate,
+                                                   fail_rate_strain);
     };
     c.check_every = 50;
     c.until = [&, tgt, ext](sim_t& x) {

@@ -32,7 +32,7 @@ inline rptdem::io::schema make_schema() {
           .lab_map_doc = "calibrated t_lab / t_RPT (24 h <-> 600 s, docs/ucmct.md)"});
   s.real("sample.kappa", 1.0, "-", "RPT time scale during genesis (preparation, not creep)", positive());
   s.real("sample.servo_v_max", 1.0, "m/s", "wall servo speed limit of the genesis equilibration", positive());
-  // Short-term test: constant platen velocity (issue 5 item 2).
+  // Short-term test: platen fast while elastic, slow from a share of broken bonds on (item 2).
   s.boolean("short.run", true, "run the short-term test (else creep.peak_override gives sigma_peak)");
   s.real("short.platen_velocity", 0.25, "m/s", "top platen velocity of the short-term test while it is elastic (until short.slow_after_broken)", positive());
   s.real("short.slow_after_broken", 0.01, "-", "share of the installed bonds broken before the platen slows to short.v_slow (0: at the first)", in_range(0.0, 1.0));

@@ -385,10 +385,10 @@ TEST_SUITE("ucmct_restart") {
       CHECK(hist.size() - 1 > first_hold);
     }
 
-    // Byte-identical results.
-    for (const char* f : {"history.csv", "stages.csv", "creep_rate.csv", "short_term/history.csv",
-                          "vtk/particles.pvd", "vtk/contacts.pvd"}) {
-      INFO(f << ": " << fs::file_size(full / f) << " bytes");
+    // Byte-identical results (no short-term test here: sigma_peak is given).
+    for (const char* f : {"history.csv", "stages.csv", "creep_rate.csv", "vtk/particles.pvd",
+                          "vtk/contacts.pvd"}) {
+      INFO(f);
       REQUIRE(non_empty(full / f));
       CHECK(read_bytes(full / f) == read_bytes(part / f));
     }
