@@ -108,7 +108,8 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, std::uint64_t bonds,
                              const io::config& cfg, const std::filesystem::path& dir,
                              io::progress& prog) {
   const auto w0 = std::chrono::steady_clock::now();
-  // A lab strength test lasts minutes, not the hours a creep kappa would map it to.
+  // The strength test runs RPT at DEM speed (kappa 1): it lasts under a second of lab time
+  // and measures the strength without creep, not the hours a creep kappa would map it to.
   s.settings.kappa = cfg.get<double>("short.kappa");
   s.prepare();
   short_term_result r;
@@ -125,14 +126,16 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, std::uint64_t bonds,
   rec.add("region_axial_strain", [&region_eps](const sim_t&) { return region_eps(1, 1); });
   rec.add("region_lateral_strain", [&region_eps](const sim_t&) { return region_eps(0, 0); });
   // Quasi-static loading, cheaply: the platen runs at short.platen_velocity while the sample
-  // is elastic and at short.v_slow from the first broken bond on. Damage is what the loading
-  // rate changes: at a constant speed the peak of the quick sample is 102.7 MPa at 0.25 m/s,
-  // 86.7 at 0.05 and 84.5 at 0.02 (docs/ucmct.md), while E is 40.0 +- 0.1 GPa at all three.
+  // is elastic and at short.v_slow once short.slow_after_broken of the bonds (at least one)
+  // are broken. Damage is what the loading rate changes: at a constant speed the peak of the
+  // quick sample is 102.7 MPa at 0.25 m/s, 86.7 at 0.05 and 84.5 at 0.02 (docs/ucmct.md),
+  // while E is 40.0 +- 0.1 GPa at all three.
   // An R_u controller (the creep holds' rule) did not help: R_u sits at 3e-4 to 1e-3 at any
   // speed in the elastic part, so it held the platen at its floor there.
   const double v_fast = cfg.get<double>("short.platen_velocity");
   const double v_slow = std::min(v_fast, cfg.get<double>("short.v_slow"));
-  const double slow_after = cfg.get<double>("short.slow_after_broken") * static_cast<double>(bonds);
+  const double slow_after =
+      cfg.get<double>("short.slow_after_broken") * static_cast<double>(bonds);
   double v_now = v_fast;
   rec.add("platen_velocity_m_s", [&v_now](const sim_t&) { return v_now; });
   rec.open(out);

@@ -37,7 +37,7 @@ inline rptdem::io::schema make_schema() {
   s.real("short.platen_velocity", 0.25, "m/s", "top platen velocity of the short-term test while it is elastic (until short.slow_after_broken)", positive());
   s.real("short.slow_after_broken", 0.01, "-", "share of the installed bonds broken before the platen slows to short.v_slow (0: at the first)", in_range(0.0, 1.0));
   s.real("short.v_slow", 0.05, "m/s", "top platen velocity once short.slow_after_broken of the bonds are broken (quasi-static near the peak; docs/ucmct.md)", positive());
-  s.real("short.kappa", 1.0, "-", "RPT time scale of the short-term test (lasts seconds of lab time)", positive());
+  s.real("short.kappa", 1.0, "-", "RPT time scale of the short-term test (at 1 it lasts under a second of lab time)", positive());
   s.real("short.confinement", 1e5, "Pa", "lateral servo stress (near-free faces)", non_negative());
   s.real("short.post_peak_drop", 0.15, "-", "end the test when stress falls this share below the peak", in_range(0.01, 0.99));
   s.real("short.max_strain", 0.02, "-", "end the test at this axial strain", positive());

@@ -147,7 +147,9 @@ TEST_SUITE("ucmct_stats") {
     };
     CHECK(first_trip(0.0, noisy) > 0.0);
     CHECK(first_trip(1e-5, noisy) < 0.0);
-    auto tertiary = [&](double t) { return noisy(t) + (t > 12.0 ? 1e-6 * std::expm1(2.0 * (t - 12.0)) : 0.0); };
+    auto tertiary = [&](double t) {
+      return noisy(t) + (t > 12.0 ? 1e-6 * std::expm1(2.0 * (t - 12.0)) : 0.0);
+    };
     const double t_trip = first_trip(1e-5, tertiary);
     CHECK(t_trip > 12.0);
     CHECK(t_trip < 24.0);
@@ -241,6 +243,13 @@ TEST_SUITE("ucmct_quick") {
     CHECK(eps_p < 3.0 * peak / E);     // ... and a brittle rock is not far from it
     CHECK(nu > 0.0);
     CHECK(nu < 0.5);
+    // Quasi-static peak: reached at the slow platen speed (the switch comes at 1 % of the
+    // bonds broken, well before the peak), moduli fitted on the fast, elastic rows.
+    const auto& cs = j.at("config").at("short");
+    CHECK(st.at("platen_velocity_at_peak_m_s").get<double>() == cs.at("v_slow").get<double>());
+    CHECK(st.at("platen_velocity_of_modulus_fit_m_s").get<double>() ==
+          cs.at("platen_velocity").get<double>());
+    CHECK(cs.at("v_slow").get<double>() < cs.at("platen_velocity").get<double>());
     // Stages: stresses are the configured fractions of the measured peak; the earlier
     // stage does not fail, the last one does; creep strain grows with stress.
     const auto& stages = j.at("stages");
