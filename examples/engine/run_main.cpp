@@ -164,11 +164,11 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     if (!pr.done())
       prog.update({.stage = pr.stages[pr.index].name, .fraction = pr.fraction(s),
                    .strain = b.strain(s, 1),
-                   .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
+                   .broken_bonds = static_cast<std::int64_t>(s.broken_bonds()),
                    .step = static_cast<std::int64_t>(n)});
   }
   prog.finish({.stage = "done", .fraction = 1.0, .strain = b.strain(s, 1),
-               .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
+               .broken_bonds = static_cast<std::int64_t>(s.broken_bonds()),
                .step = static_cast<std::int64_t>(s.step_count)});
   rec.plot("axial_strain_vs_time.png", "t_dem_s", "t_DEM [s]", {{"axial_strain", "axial strain"}},
            "strain [%]", marks, 100.0);

@@ -74,7 +74,7 @@ void add_columns(engine::recorder<sim_t>& rec, const engine::box<Dim>& b) {
   rec.add("lateral_strain", [&b](const sim_t& x) { return b.strain(x, 0); });
   rec.add("lateral_stress_Pa", [&b](const sim_t& x) { return b.axis_stress(x, 0); });
   rec.add("cracks_total", [](const sim_t& x) {
-    return static_cast<double>(x.cracks_tension + x.cracks_shear);
+    return static_cast<double>(x.broken_bonds());
   });
 }
 
@@ -154,7 +154,7 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, std::uint64_t bonds,
   const std::uint32_t top_group = b.group[face_top];
   st.on_step = [&](sim_t& x, double) {
     b.update_areas(x);
-    const auto broken = static_cast<double>(x.cracks_tension + x.cracks_shear);
+    const auto broken = static_cast<double>(x.broken_bonds());
     if (v_now != v_slow && broken >= std::max(1.0, slow_after)) {
       v_now = v_slow;
       x.groups.at(top_group).axis.at(1).velocity = -v_now;
@@ -168,7 +168,7 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, std::uint64_t bonds,
       eps_at_peak = e;
       ru_at_peak = x.unbalanced_ratio();
       v_at_peak = v_now;
-      cracks_at_peak = x.cracks_tension + x.cracks_shear;
+      cracks_at_peak = x.broken_bonds();
     }
     return (e > eps_at_peak && q < (1.0 - drop) * peak && cracks_at_peak > 0) || e > max_strain;
   };
@@ -187,7 +187,7 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, std::uint64_t bonds,
       vel.push_back(v_now);
       prog.update({.stage = "short-term", .fraction = std::min(1.0, eps.back() / max_strain),
                    .strain = eps.back(),
-                   .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
+                   .broken_bonds = static_cast<std::int64_t>(s.broken_bonds()),
                    .step = static_cast<std::int64_t>(s.step_count)});
     }
   }
@@ -543,7 +543,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     const bool loading = pr.index % 2 == 0;
     if (!pr.started && loading) {
       const double t0 = s.t_lab() / 3600.0;
-      sr.push_back({t0, t0, 0.0, s.step_count, s.cracks_tension + s.cracks_shear});
+      sr.push_back({t0, t0, 0.0, s.step_count, s.broken_bonds()});
       marks.push_back(t0);
     }
     const bool ended = pr.advance(s);
@@ -553,7 +553,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
       rows.push_back({s.t_lab() / 3600.0, b.strain(s, 1)});
       prog.update({.stage = pr.done() ? "done" : pr.stages[ended ? pr.index - 1 : pr.index].name,
                    .fraction = ended ? 1.0 : pr.fraction(s), .strain = b.strain(s, 1),
-                   .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
+                   .broken_bonds = static_cast<std::int64_t>(s.broken_bonds()),
                    .step = static_cast<std::int64_t>(s.step_count)});
     }
     if (ended && !loading) {
@@ -571,7 +571,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     }
   }
   prog.finish({.stage = "done", .fraction = 1.0, .strain = b.strain(s, 1),
-               .broken_bonds = static_cast<std::int64_t>(s.cracks_tension + s.cracks_shear),
+               .broken_bonds = static_cast<std::int64_t>(s.broken_bonds()),
                .step = static_cast<std::int64_t>(s.step_count)});
   const double creep_wall = creep_wall_before + since(creep_w0);
 
@@ -587,7 +587,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     for (const auto& p : ucmct::smoothed_rate(mine, r.t_ramp, r.t_end, 0.05 * (r.t_end - r.t_ramp)))
       rate_rows.push_back({static_cast<double>(k), p.t, p.strain});
     const bool last = k + 1 == sr.size();
-    const std::uint64_t cracks_end = last ? s.cracks_tension + s.cracks_shear : sr[k + 1].cracks0;
+    const std::uint64_t cracks_end = last ? s.broken_bonds() : sr[k + 1].cracks0;
     stages.push_back({{"stage", k},
                       {"stress_ratio", ratios[k]},
                       {"stress_Pa", ratios[k] * st.sigma_peak},

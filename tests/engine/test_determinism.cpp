@@ -28,7 +28,7 @@ void record(const hyb2& s, const engine::box<2>& b, std::vector<double>& h) {
   h.push_back(b.stress(s, 0));
   h.push_back(s.kinetic_energy());
   h.push_back(s.energy.creep);
-  h.push_back(static_cast<double>(s.cracks_tension + s.cracks_shear));
+  h.push_back(static_cast<double>(s.broken_bonds()));
 }
 void final_state(const hyb2& s, std::vector<double>& h) {
   for (std::size_t i = 0; i < s.P.size(); ++i) {

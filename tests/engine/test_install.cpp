@@ -70,6 +70,6 @@ TEST_CASE("installation assigns the exact LM fraction and keeps an installed sam
   }
   // Stated bound: the kinetic energy never exceeds 1e-8 of the stored strain energy.
   CHECK(ke_max < 1e-8 * strain0);
-  CHECK(s.cracks_tension + s.cracks_shear == 0);
+  CHECK(s.broken_bonds() == 0);
   MESSAGE("KE max / strain energy = " << ke_max / strain0 << ", contacts " << ir.candidates);
 }

@@ -125,6 +125,8 @@ class simulation {
   simulation() = default;
 
   double t_lab() const { return t_rpt * settings.lab_map; }
+  /// Bonds broken so far, both modes (the crack count of the outputs).
+  std::uint64_t broken_bonds() const { return cracks_tension + cracks_shear; }
 
   /// Validates settings and law params and pushes kappa into every law's RPT params.
   void prepare() {
