@@ -57,6 +57,16 @@ struct mem_archive {
 
 bool same_bits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
 
+/// The first lab time [h] at which a rate watch (window w, factor 100, strain floor) trips on
+/// strain(t) sampled every 1e-3 h over 24 h; -1 if it never does.
+template <class F>
+double first_trip(double w, double floor, F strain) {
+  rptdem::engine::rate_watch rw(w, 100.0, floor);
+  for (int k = 0; k <= 24000; ++k)
+    if (rw.add(1e-3 * k, strain(1e-3 * k))) return 1e-3 * k;
+  return -1.0;
+}
+
 }  // namespace
 
 TEST_SUITE("ucmct_stats") {
@@ -96,23 +106,18 @@ TEST_SUITE("ucmct_stats") {
     // Log-time primary creep a ln(1 + t / tau), rate a / (tau + t) [1/h], over 24 h.
     const double a = 1e-4, tau = 0.05, w = 0.48;  // window: 2 % of 24 h
     auto primary = [&](double t) { return a * std::log1p(t / tau); };
-    auto first_trip = [&](auto strain) {
-      rptdem::engine::rate_watch rw(w, 100.0);
-      for (int k = 0; k <= 24000; ++k)
-        if (rw.add(1e-3 * k, strain(1e-3 * k))) return 1e-3 * k;
-      return -1.0;
-    };
     // Primary alone never trips.
-    CHECK(first_trip(primary) < 0.0);
+    CHECK(first_trip(w, 0.0, primary) < 0.0);
     // A burst: a strain step of 1e-3 at 12 h (the secant jumps far above 100 x the minimum
     // rate a / 24 ~ 4e-6 per hour for one window, then falls): no trip.
-    CHECK(first_trip([&](double t) { return primary(t) + (t > 12.0 ? 1e-3 : 0.0); }) < 0.0);
+    auto burst = [&](double t) { return primary(t) + (t > 12.0 ? 1e-3 : 0.0); };
+    CHECK(first_trip(w, 0.0, burst) < 0.0);
     // A tertiary from 12 h: b (exp(c (t - 12)) - 1), rate b c exp(c (t - 12)). The secant over
     // [t - w, t] exceeds 100 x the minimum once b (exp(c (t - 12)) - exp(c (t - 12 - w))) / w
     // does; the watch trips one window later (the criterion must hold for a full window).
     const double b = 1e-6, c = 2.0;
     auto tertiary = [&](double t) { return primary(t) + (t > 12.0 ? b * std::expm1(c * (t - 12.0)) : 0.0); };
-    const double t_trip = first_trip(tertiary);
+    const double t_trip = first_trip(w, 0.0, tertiary);
     REQUIRE(t_trip > 12.0);
     // Where the secant first crosses 100 x the minimum (the minimum is about the primary rate
     // just before the tertiary takes over, found by the watch itself: bracket it).
@@ -128,7 +133,6 @@ TEST_SUITE("ucmct_stats") {
     CHECK(t_trip == doctest::Approx(t_cross + w).epsilon(2e-3 / t_cross));
   }
 
-
   TEST_CASE("rate_watch: noise on a steady creep is not a tertiary once a strain floor is set") {
     // Secondary creep at 1e-8 per hour with a slow +-2e-8 wobble (period 3 h; the level of
     // the platen servo's noise): the windowed rate 1e-8 + 4.2e-8 cos(...) passes through
@@ -139,21 +143,16 @@ TEST_SUITE("ucmct_stats") {
     const double w = 0.48;
     const double two_pi = 2.0 * std::acos(-1.0);
     auto noisy = [two_pi](double t) { return 1e-8 * t + 2e-8 * std::sin(two_pi * t / 3.0); };
-    auto first_trip = [&](double floor, auto strain) {
-      rptdem::engine::rate_watch rw(w, 100.0, floor);
-      for (int k = 0; k <= 24000; ++k)
-        if (rw.add(1e-3 * k, strain(1e-3 * k))) return 1e-3 * k;
-      return -1.0;
-    };
-    CHECK(first_trip(0.0, noisy) > 0.0);
-    CHECK(first_trip(1e-5, noisy) < 0.0);
+    CHECK(first_trip(w, 0.0, noisy) > 0.0);
+    CHECK(first_trip(w, 1e-5, noisy) < 0.0);
     auto tertiary = [&](double t) {
       return noisy(t) + (t > 12.0 ? 1e-6 * std::expm1(2.0 * (t - 12.0)) : 0.0);
     };
-    const double t_trip = first_trip(1e-5, tertiary);
+    const double t_trip = first_trip(w, 1e-5, tertiary);
     CHECK(t_trip > 12.0);
     CHECK(t_trip < 24.0);
   }
+
   TEST_CASE("stage_summary: linear creep has a constant rate and exact strains") {
     // ramp 0 -> 1e-3 over [0, 1] h, then 2e-5 / h for 23 h.
     std::vector<ucmct::sample_row> r;
