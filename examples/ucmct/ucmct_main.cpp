@@ -42,8 +42,6 @@
 #include <iostream>
 #include <memory>
 #include <string>
-#include <type_traits>
-#include <variant>
 #include <vector>
 
 using namespace rptdem;
@@ -256,23 +254,6 @@ constexpr const char* checkpoint_kind = "rptdem-ucmct2d-creep";
 constexpr std::uint32_t ucmct_payload_version = 3;
 constexpr int exit_stopped = 3;  ///< checkpoint.stop_after reached (a testing aid)
 
-std::string show(const io::value& v) {
-  return std::visit(
-      [](const auto& x) -> std::string {
-        using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, double>) return io::format_double(x);
-        else if constexpr (std::is_same_v<T, std::int64_t>) return std::to_string(x);
-        else if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, std::string>) return "\"" + x + "\"";
-        else {
-          std::string s = "[";
-          for (std::size_t i = 0; i < x.size(); ++i) s += (i ? ", " : "") + io::format_double(x[i]);
-          return s + "]";
-        }
-      },
-      v);
-}
-
 /// The first key whose value differs between the configuration stored in a checkpoint and
 /// this run's, as a sentence; "" if none. Values are compared, not origins, so the run's own
 /// DIR/config.toml restarts it too; checkpoint.* keys do not change results and are skipped.
@@ -280,8 +261,8 @@ std::string config_difference(const io::config& stored, const io::config& now) {
   for (const auto& k : now.keys().keys()) {
     if (k.key.starts_with("checkpoint.")) continue;
     if (stored.raw(k.key) != now.raw(k.key))
-      return "key '" + k.key + "' is " + show(stored.raw(k.key)) + " there and " +
-             show(now.raw(k.key)) + " here (from " + now.origin(k.key) + ")";
+      return "key '" + k.key + "' is " + io::to_toml_literal(stored.raw(k.key)) + " there and " +
+             io::to_toml_literal(now.raw(k.key)) + " here (from " + now.origin(k.key) + ")";
   }
   return "";
 }

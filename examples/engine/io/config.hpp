@@ -42,6 +42,9 @@ std::string_view type_name(value_type t) noexcept;
 /// One value; the alternative held always matches the key's value_type.
 using value = std::variant<double, std::int64_t, bool, std::string, std::vector<double>>;
 
+/// The value as TOML text, as config.toml and the error messages write it.
+std::string to_toml_literal(const value& v);
+
 /// A check on a value: returns "" when the value is acceptable, else the requirement it
 /// violates ("must be > 0"), which the error message quotes.
 using value_check = std::function<std::string(const value&)>;

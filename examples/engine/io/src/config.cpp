@@ -59,22 +59,6 @@ std::string toml_double(double d) {
   return s;
 }
 
-// The value as TOML text (also used in error messages).
-std::string to_toml_literal(const value& v) {
-  switch (type_of(v)) {
-    case value_type::real: return toml_double(std::get<double>(v));
-    case value_type::integer: return std::to_string(std::get<std::int64_t>(v));
-    case value_type::boolean: return std::get<bool>(v) ? "true" : "false";
-    case value_type::string: return toml_string_literal(std::get<std::string>(v));
-    case value_type::real_array: {
-      std::string s = "[";
-      const auto& a = std::get<std::vector<double>>(v);
-      for (std::size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + toml_double(a[i]);
-      return s + "]";
-    }
-  }
-  return "?";
-}
 
 std::string_view toml_type_name(const toml::node& n) {
   switch (n.type()) {
@@ -165,6 +149,22 @@ toml::table parse_toml(std::string_view text, std::string_view origin) {
 }
 
 }  // namespace
+
+std::string to_toml_literal(const value& v) {
+  switch (type_of(v)) {
+    case value_type::real: return toml_double(std::get<double>(v));
+    case value_type::integer: return std::to_string(std::get<std::int64_t>(v));
+    case value_type::boolean: return std::get<bool>(v) ? "true" : "false";
+    case value_type::string: return toml_string_literal(std::get<std::string>(v));
+    case value_type::real_array: {
+      std::string s = "[";
+      const auto& a = std::get<std::vector<double>>(v);
+      for (std::size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + toml_double(a[i]);
+      return s + "]";
+    }
+  }
+  return "?";
+}
 
 // ---------------------------------------------------------------- checks
 
