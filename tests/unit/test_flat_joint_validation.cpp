@@ -5,6 +5,7 @@
 #include "rptdem/contact/flat_joint.hpp"
 #include "test_flat_joint_support.hpp"
 
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <string>
@@ -112,4 +113,22 @@ TEST_CASE_TEMPLATE("flat_joint install values are validated by initial()", Law, 
   CHECK(s.sigma_c == p.sigma_c);
   CHECK(s.coh == p.coh);
   CHECK(s.type == fj_interface::bonded);
+}
+
+TEST_CASE("tan_phi() follows phi_deg when params of different angles alternate or change") {
+  // tan_phi() keeps the last angle and its tangent per thread; a stale value would shift
+  // every shear strength. Expected values are std::tan of the angle in radians.
+  const double pi = 3.14159265358979323846;
+  auto a = fjt::params<law2>();
+  auto b = a;
+  a.phi_deg = 30.0;
+  b.phi_deg = 45.0;
+  for (int k = 0; k < 3; ++k) {
+    CHECK(a.tan_phi() == std::tan(30.0 * (pi / 180.0)));
+    CHECK(b.tan_phi() == std::tan(45.0 * (pi / 180.0)));
+  }
+  a.phi_deg = 10.0;  // the same object with a new angle
+  CHECK(a.tan_phi() == std::tan(10.0 * (pi / 180.0)));
+  a.phi_deg = 0.0;
+  CHECK(a.tan_phi() == 0.0);
 }

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace rptdem {
 
@@ -88,7 +89,16 @@ struct flat_joint_params_base {
   }
 
   /// tan(phi), the pressure sensitivity of the element shear strength.
-  double tan_phi() const { return std::tan(phi_deg * (3.14159265358979323846 / 180.0)); }
+  /// Every bonded contact asks for it once per step, and std::tan cost 5 % of a UCMCT step:
+  /// the last angle and its tangent are kept per thread (exact; a new angle recomputes).
+  double tan_phi() const {
+    thread_local double last_deg = std::numeric_limits<double>::quiet_NaN(), last_tan = 0.0;
+    if (!(phi_deg == last_deg)) {
+      last_tan = std::tan(phi_deg * (3.14159265358979323846 / 180.0));
+      last_deg = phi_deg;
+    }
+    return last_tan;
+  }
 };
 
 /// The values one interface is installed with (physics.md 3.9). The host fills them from its
