@@ -10,7 +10,9 @@
 
 namespace rptdem::engine {
 
-inline constexpr std::size_t reduce_block = 1024;
+/// Small enough that the contact loop of a 10k-grain sample has about a hundred blocks to
+/// share between threads (with 1024, 27 blocks split 14:13, a 7 % imbalance on 2 threads).
+inline constexpr std::size_t reduce_block = 256;
 
 /// Loops shorter than this run on one thread: OpenMP's fork/join costs more than they do.
 /// Results do not depend on it (every sum has a fixed order); tests lower it to exercise
