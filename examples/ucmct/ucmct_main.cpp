@@ -22,6 +22,7 @@
 #include "engine/output.hpp"
 #include "engine/protocol.hpp"
 #include "engine/rate_watch.hpp"
+#include "engine/servo_watch.hpp"
 
 #include "io/checkpoint.hpp"
 #include "io/cli.hpp"
@@ -250,8 +251,9 @@ struct stage_record {
 // Checkpoint of the creep phase: kind tag, and the layout of this program's payload around
 // the engine's state (the file's host version is the engine's, which engine::load reads).
 constexpr const char* checkpoint_kind = "rptdem-ucmct2d-creep";
-// 2: rate_watch keeps above_since; 3: short-term speeds, rate_watch strain floor.
-constexpr std::uint32_t ucmct_payload_version = 3;
+// 2: rate_watch keeps above_since; 3: short-term speeds, rate_watch strain floor;
+// 4: the servo criterion counts lab time below the stress, not steps.
+constexpr std::uint32_t ucmct_payload_version = 4;
 constexpr int exit_stopped = 3;  ///< checkpoint.stop_after reached (a testing aid)
 
 /// The first key whose value differs between the configuration stored in a checkpoint and
@@ -281,12 +283,10 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   engine::install_report ir;
   short_term_result st;
   double genesis_wall = 0.0;
-  double dt0 = 0.0;  // time step at the creep start (sets the steps of a hold)
   bool failed = false;
   std::string fail_reason;
   double fail_t_lab_h = std::nan("");
-  std::uint64_t low_stress_steps = 0;
-  bool held = false;  // the stage stress has been reached once (servo criterion from then on)
+  engine::servo_watch servo(0.0, 0.0);  // criterion (ii), reset at each hold start
   double target_now = 0.0;
   int stage_now = 0;
   // The on-line rate of the failure criterion 5.6 4(i), over 2 % of the stage (physics.md 7).
@@ -303,12 +303,11 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     f(st.v_at_peak); f(st.v_fit); f(st.t_lab_s); f(st.steps); f(st.wall_s); f(st.ran);
     f(gr.grains); f(gr.porosity); f(gr.steps); f(gr.static_reached); f(gr.stress_error);
     f(ir.candidates); f(ir.lm); f(ir.bonded); f(ir.gapped); f(ir.slit);
-    f(genesis_wall); f(dt0);
+    f(genesis_wall);
     for (int a = 0; a < Dim; ++a) f(b.size0[a]);
   };
   auto loop_fields = [&](auto&& f) {
-    f(sr); f(rows); f(marks); f(failed); f(fail_reason); f(fail_t_lab_h); f(low_stress_steps);
-    f(held); f(target_now); f(stage_now);
+    f(sr); f(rows); f(marks); f(failed); f(fail_reason); f(fail_t_lab_h); f(target_now); f(stage_now);
   };
 
   if (!opt.restart.empty()) {
@@ -337,6 +336,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
       watch = std::make_unique<engine::rate_watch>(0.0, 0.0);
       watch->load(r);
     }
+    servo.load(r);
     r.get(wall_before);
     r.get(creep_wall_before);
     r.expect_end();
@@ -364,7 +364,6 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     s.t_rpt = 0.0;
     s.settings.kappa = cfg.get<double>("host.kappa");
     s.prepare();
-    dt0 = s.dt;
     genesis_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     prog.message("genesis: " + std::to_string(gr.grains) + " grains, porosity " +
                  io::format_double(gr.porosity) + ", " + std::to_string(ir.candidates) +
@@ -396,9 +395,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   const double fail_rate = cfg.get<double>("creep.fail_rate_factor");
   const double fail_rate_strain = cfg.get<double>("creep.fail_rate_min_strain");
   const auto extend = cfg.get<std::int64_t>("creep.last_stage_extend");
-  // Steps of a hold (1.6.8: steps = t_RPT / (kappa dt)), for the servo criterion.
   const double kappa_hold = cfg.get<double>("host.kappa");
-  const double stage_steps = stage_s / s.settings.lab_map / (kappa_hold * dt0);
 
   engine::recorder<sim_t> rec;
   rec.add("stage", [&stage_now](const sim_t&) { return static_cast<double>(stage_now); });
@@ -469,22 +466,20 @@ int run(const io::config& cfg, const io::cli_options& opt) {
       // assembly stays quasi-static: the fastest creep of a stage is at its start.
       x.settings.kappa = std::max(kappa_ramp, adapt.kappa_min);
       x.prepare();
-      low_stress_steps = 0;
-      held = false;
+      servo = engine::servo_watch(fail_ratio, fail_share * stage_s * ext);
       watch = std::make_unique<engine::rate_watch>(0.02 * stage_s * ext / 3600.0, fail_rate,
                                                    fail_rate_strain);
     };
     c.check_every = 50;
     c.until = [&, tgt, ext](sim_t& x) {
       const double e = b.strain(x, 1), q = b.stress(x, face_top);
-      if (q >= fail_ratio * tgt) held = true;
-      else if (held) low_stress_steps += 50;
+      const bool lost_load = servo.add(x.t_lab(), q, tgt);
       const bool runaway = watch->add(x.t_lab() / 3600.0, e);
       if (e > fail_strain) fail_reason = "strain > " + io::format_double(fail_strain);
       else if (runaway)
         fail_reason = "strain rate " + io::format_double(watch->rate()) + " /h > " +
                       io::format_double(fail_rate) + " x the stage minimum and rising";
-      else if (static_cast<double>(low_stress_steps) > fail_share * stage_steps * ext)
+      else if (lost_load)
         fail_reason = "servo cannot hold the stage stress";
       if (fail_reason.empty()) return false;
       failed = true;
@@ -516,6 +511,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     loop_fields([&w](auto& v) { w.put(v); });
     w.put(static_cast<std::uint8_t>(watch ? 1 : 0));
     if (watch) watch->save(w);
+    servo.save(w);
     w.put(wall_before + since(wall0));
     w.put(creep_wall_before + since(creep_w0));
     w.commit(out.checkpoint);

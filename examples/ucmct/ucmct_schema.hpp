@@ -61,7 +61,7 @@ inline rptdem::io::schema make_schema() {
   s.real("creep.fail_rate_min_strain", 1e-5, "-", "... and the strain increase over the rate window exceeds this (near-steady creep: the minimum rate is noise, 100 x noise is not a tertiary)", non_negative());
   s.real("creep.fail_strain_factor", 2.0, "-", "failure when strain > factor x peak strain (5.6 4(iii))", positive());
   s.real("creep.fail_stress_ratio", 0.9, "-", "servo failure: stress below this share of target ...", in_range(0.0, 1.0));
-  s.real("creep.fail_stress_share", 0.002, "-", "... for more than this share of the stage (5.4)", in_range(0.0, 1.0));
+  s.real("creep.fail_stress_share", 0.002, "-", "... for more than this share of the stage's lab time (5.4)", in_range(0.0, 1.0));
   s.integer("creep.last_stage_extend", 1, "-", "lab duration factor of the last stage (1 = same as others)", positive());
   // Checkpoint and restart of the creep phase (docs/ucmct.md); these keys do not change the
   // results, so a restart does not compare them with the checkpoint's configuration.

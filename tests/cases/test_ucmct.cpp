@@ -6,6 +6,7 @@
 #include "stage_stats.hpp"
 
 #include "engine/rate_watch.hpp"
+#include "engine/servo_watch.hpp"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -151,6 +152,50 @@ TEST_SUITE("ucmct_stats") {
     const double t_trip = first_trip(w, 1e-5, tertiary);
     CHECK(t_trip > 12.0);
     CHECK(t_trip < 24.0);
+  }
+
+  TEST_CASE("servo_watch: lab time below the load counts, steps do not; before the load, nothing") {
+    // ratio 0.9 of a 10 MPa target, limit 100 s of lab time. Times are binary fractions, so
+    // the sums below are exact.
+    rptdem::engine::servo_watch w(0.9, 100.0);
+    // The ramp: below 0.9 x target before the load was ever reached does not count.
+    for (int k = 0; k < 8; ++k) CHECK_FALSE(w.add(0.5 * k, 1e6 * k, 1e7));
+    CHECK_FALSE(w.held());
+    CHECK(w.time_below() == 0.0);
+    CHECK_FALSE(w.add(4.0, 9.5e6, 1e7));  // reached
+    CHECK(w.held());
+    // A crack cascade at the kappa floor: 100,000 checks of 1/1024 s below the load. A step
+    // count would call this lost load; in lab time it is 97.66 s, under the 100 s limit.
+    double t = 4.0;
+    for (int k = 0; k < 100000; ++k) {
+      t += 1.0 / 1024.0;
+      CHECK_FALSE(w.add(t, 8.9e6, 1e7));
+    }
+    CHECK(w.time_below() == 100000.0 / 1024.0);
+    // Back above: an interval ending above does not count, however long.
+    t += 5000.0;
+    CHECK_FALSE(w.add(t, 9.2e6, 1e7));
+    CHECK(w.time_below() == 100000.0 / 1024.0);
+    // One long interval below at a large kappa: over the limit, failed.
+    t += 4.0;
+    CHECK(w.add(t, 8.0e6, 1e7));
+    CHECK(w.time_below() == 100000.0 / 1024.0 + 4.0);
+  }
+
+  TEST_CASE("servo_watch: a watch loaded from a checkpoint goes on where the original is") {
+    rptdem::engine::servo_watch a(0.9, 10.0);
+    a.add(0.0, 1e7, 1e7);
+    a.add(1.0, 8e6, 1e7);  // 1 s below
+    mem_archive ar;
+    a.save(ar);
+    rptdem::engine::servo_watch b(0.5, 1e9);  // ratio and limit come from the archive too
+    b.load(ar);
+    CHECK(ar.pos == ar.bytes.size());
+    CHECK(b.held());
+    CHECK(b.time_below() == 1.0);
+    for (double t : {3.0, 7.0, 12.0}) CHECK(a.add(t, 8e6, 1e7) == b.add(t, 8e6, 1e7));
+    CHECK(b.time_below() == 12.0);  // 1 + 2 + 4 + 5 s: tripped at the last check (> 10 s)
+    CHECK(b.add(13.0, 8e6, 1e7));
   }
 
   TEST_CASE("stage_summary: linear creep has a constant rate and exact strains") {
