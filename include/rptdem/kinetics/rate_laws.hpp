@@ -59,17 +59,8 @@ struct sinh_law {
   /// relax() and drop() together, sharing the transcendental functions (the hot path).
   static relax_step step(const rpt_params& p, double m0, double c) {
     const double beta = p.beta;
-    // u0 and 1 - u0 from one call: the one of the two below 0.61 is computed, the other by
-    // a subtraction that loses nothing (it is at least 0.39).
-    const double x0 = beta * m0;
-    double u0, one_minus_u0;
-    if (x0 < 0.5) {
-      one_minus_u0 = -std::expm1(-x0);
-      u0 = 1.0 - one_minus_u0;
-    } else {
-      u0 = std::exp(-x0);
-      one_minus_u0 = 1.0 - u0;
-    }
+    const double u0 = std::exp(-beta * m0);
+    const double one_minus_u0 = -std::expm1(-beta * m0);
     const double e1 = -std::expm1(-c);
     const double q = c < 0.25 ? 1.0 - e1 : std::exp(-c);  // one exp saved where 1 - e1 is exact to an ulp
     const double den = (1.0 + q) + u0 * e1;
