@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the main example end to end: the paper's first case, the uniaxial compression
-# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; about 18
+# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; 15 to 18
 # minutes on two cores), then checks its creep signatures. Results in out/ucmct/
 # (override with RPTDEM_OUT). Installs what is missing, builds, runs.
 set -euo pipefail
