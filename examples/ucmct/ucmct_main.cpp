@@ -307,7 +307,8 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     for (int a = 0; a < Dim; ++a) f(b.size0[a]);
   };
   auto loop_fields = [&](auto&& f) {
-    f(sr); f(rows); f(marks); f(failed); f(fail_reason); f(fail_t_lab_h); f(target_now); f(stage_now);
+    f(sr); f(rows); f(marks); f(failed); f(fail_reason); f(fail_t_lab_h); f(target_now);
+    f(stage_now);
   };
 
   if (!opt.restart.empty()) {

@@ -16,10 +16,10 @@ class servo_watch {
 
   /// Adds a check at lab time t (increasing) with stress q and target q_target; the interval
   /// since the previous check counts as below when q is. Returns true when the stage failed.
+  /// held_ is only ever set by a check, so an interval is counted only after a first one.
   bool add(double t, double q, double q_target) {
     if (q >= ratio_ * q_target) held_ = true;
-    else if (held_ && started_) below_ += t - last_t_;
-    started_ = true;
+    else if (held_) below_ += t - last_t_;
     last_t_ = t;
     return below_ > limit_;
   }
@@ -30,11 +30,11 @@ class servo_watch {
   /// The whole state to a checkpoint archive and back (io/checkpoint.hpp put/get).
   template <class W>
   void save(W& w) const {
-    w.put(ratio_); w.put(limit_); w.put(below_); w.put(last_t_); w.put(held_); w.put(started_);
+    w.put(ratio_); w.put(limit_); w.put(below_); w.put(last_t_); w.put(held_);
   }
   template <class R>
   void load(R& r) {
-    r.get(ratio_); r.get(limit_); r.get(below_); r.get(last_t_); r.get(held_); r.get(started_);
+    r.get(ratio_); r.get(limit_); r.get(below_); r.get(last_t_); r.get(held_);
   }
 
  private:
@@ -42,7 +42,6 @@ class servo_watch {
   double below_ = 0.0;
   double last_t_ = 0.0;
   bool held_ = false;
-  bool started_ = false;
 };
 
 }  // namespace rptdem::engine
