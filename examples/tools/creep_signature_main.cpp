@@ -79,6 +79,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--ramp-fraction", opt.ramp_fraction, "loading ramp / T_k")
       ->capture_default_str();
+  app.add_option("--hold-tolerance", opt.hold_tolerance,
+                 "load on from the first row with |stress - target| <= this x |target| "
+                 "(needs --stress and --stress-target; 0: after --ramp-fraction)")
+      ->capture_default_str();
   app.add_option("--min-rows", opt.min_rows, "fewer rows: stage not analysed")
       ->capture_default_str();
 

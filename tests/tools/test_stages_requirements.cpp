@@ -143,7 +143,8 @@ TEST_CASE("JSON verdict: structure, nulls for undefined numbers, verdict from re
   REQUIRE(j.at("stages").size() == 3);
   const auto& s0 = j.at("stages")[0];
   for (const char* key : {"stage", "rows", "analysed", "t_begin", "t_end", "duration", "window",
-                          "rate_min", "t_rate_min", "creep_strain", "stress", "primary",
+                          "rate_min", "t_rate_min", "t_hold", "hold_from_stress", "creep_strain",
+                          "stress", "primary",
                           "secondary", "tertiary", "failure", "cracks", "notes"})
     CHECK_MESSAGE(s0.contains(key), key);
   CHECK(s0.at("primary").at("pass") == false);

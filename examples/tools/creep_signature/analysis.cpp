@@ -79,9 +79,25 @@ series cut(const std::vector<double>& t, const std::vector<double>& y, double t_
   return s;
 }
 
+// The first time the stage's load is on (hold_tolerance): the first row whose stress is
+// within the tolerance of the stage stress, the median of the target column (so a target
+// column that follows the ramp gives the same time as one that holds the stage value).
+// NaN when not asked for, or never reached.
+double load_reached(const stage_rows& s, const analysis_options& opt) {
+  if (!(opt.hold_tolerance > 0.0) || s.stress.empty() || s.stress_target.empty()) return nan;
+  std::vector<double> finite;
+  for (double x : s.stress_target)
+    if (std::isfinite(x)) finite.push_back(x);
+  const double target = median(finite);
+  if (!(std::fabs(target) > 0.0)) return nan;
+  for (std::size_t i = 0; i < s.time.size(); ++i)
+    if (std::fabs(s.stress[i] - target) <= opt.hold_tolerance * std::fabs(target)) return s.time[i];
+  return nan;
+}
+
 // Failure criteria that need no rate: the flag column, non-finite strain, the failure
-// strain, the servo criterion. The earliest one wins.
-failure_result direct_failure(const stage_rows& s, const analysis_options& opt) {
+// strain, the servo criterion (from the time the load is on, t_hold). The earliest one wins.
+failure_result direct_failure(const stage_rows& s, const analysis_options& opt, double t_hold) {
   failure_result f;
   auto take = [&](double t, failure_cause c) {
     if (!f.failed || t < f.time) {
@@ -109,7 +125,7 @@ failure_result direct_failure(const stage_rows& s, const analysis_options& opt) 
       }
   if (!s.stress.empty() && !s.stress_target.empty() && n >= 2) {
     const double span = s.time.back() - s.time.front();
-    const double t_ramp = s.time.front() + opt.ramp_fraction * span;
+    const double t_ramp = std::isnan(t_hold) ? s.time.front() + opt.ramp_fraction * span : t_hold;
     double below = 0.0;
     for (std::size_t i = 0; i + 1 < n; ++i) {
       if (s.time[i] < t_ramp) continue;
@@ -302,6 +318,7 @@ void analysis_options::validate() const {
   in_range("servo_ratio", servo_ratio, "-", 0.0, 1.0);
   in_range("servo_time_fraction", servo_time_fraction, "-", 0.0, 1.0);
   in_range("ramp_fraction", ramp_fraction, "-", 0.0, 0.5);
+  in_range("hold_tolerance", hold_tolerance, "-", 0.0, 0.5);
   positive("burst_factor", burst_factor, "-");
   in_range("rank_correlation_min", rank_correlation_min, "-", -1.0, 1.0);
   in_range("stress_r2_min", stress_r2_min, "-", 0.0, 1.0);
@@ -372,7 +389,14 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
   r.t_begin = s.time.front();
   r.t_end = s.time.back();
 
-  r.failure = direct_failure(s, opt);
+  const double t_load = load_reached(s, opt);
+  if (opt.hold_tolerance > 0.0 && std::isnan(t_load))
+    r.notes.push_back(s.stress.empty() || s.stress_target.empty()
+                          ? "hold_tolerance needs the stress and stress-target columns: the load "
+                            "is taken to be on after ramp_fraction x T_k"
+                          : "the stress never came within hold_tolerance of its target: the "
+                            "load is taken to be on after ramp_fraction x T_k");
+  r.failure = direct_failure(s, opt, t_load);
   series strain = cut(s.time, s.strain, r.failure.failed ? r.failure.time : nan);
   auto usable = [&](const series& x) {
     return x.t.size() >= opt.min_rows && x.t.back() > x.t.front();
@@ -424,13 +448,16 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
       r.notes.push_back("sparse sampling: median row spacing " + fmt(med) +
                         " exceeds the smoothing window " + fmt(r.window));
   }
-  r.creep_strain = v.strain->value(v.t1) - v.strain->value(v.t0 + opt.ramp_fraction * v.span);
+  r.hold_from_stress = !std::isnan(t_load) && t_load <= v.t1;
+  r.t_hold = r.hold_from_stress ? t_load : v.t0 + opt.ramp_fraction * v.span;
+  // Unsmoothed: most primary strain comes within a window of the load (docs/creep_signature.md).
+  r.creep_strain = v.strain->raw(v.t1) - v.strain->raw(r.t_hold);
   if (!s.stress.empty()) {
     std::vector<double> hold, all;
     for (std::size_t i = 0; i < s.time.size() && s.time[i] <= v.t1; ++i) {
       if (!std::isfinite(s.stress[i])) continue;
       all.push_back(s.stress[i]);
-      if (s.time[i] >= v.t0 + opt.ramp_fraction * v.span) hold.push_back(s.stress[i]);
+      if (s.time[i] >= r.t_hold) hold.push_back(s.stress[i]);
     }
     r.stress = median(hold.empty() ? all : hold);
   }

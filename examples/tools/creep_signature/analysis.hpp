@@ -34,6 +34,9 @@ struct analysis_options {
   double servo_ratio = 0.9;            ///< [-] 5.4: stress below this * target...
   double servo_time_fraction = 0.01;   ///< [-] ...for longer than this * T_k is failure
   double ramp_fraction = 0.02;         ///< [-] loading ramp / T_k, excluded from creep strain
+  /// [-] > 0: a stage's load is on from its first row with |stress - target| <= this x
+  /// |target| (needs the stress and stress-target columns); 0: after ramp_fraction x T_k.
+  double hold_tolerance = 0.0;
   double burst_factor = 10.0;          ///< [-] crack rate near failure / secondary value
   double rank_correlation_min = 0.7;   ///< [-] Spearman(rate, crack rate) at least
   double stress_r2_min = 0.9;          ///< [-] R^2 of ln(rate_min) vs stress at least
@@ -102,8 +105,10 @@ struct stage_result {
   double window = std::numeric_limits<double>::quiet_NaN();    ///< full width used
   double rate_min = std::numeric_limits<double>::quiet_NaN();
   double t_rate_min = std::numeric_limits<double>::quiet_NaN();
-  double creep_strain = std::numeric_limits<double>::quiet_NaN();  ///< after the ramp
-  double stress = std::numeric_limits<double>::quiet_NaN();  ///< median over the stage
+  double t_hold = std::numeric_limits<double>::quiet_NaN();  ///< load on (absolute time)
+  bool hold_from_stress = false;  ///< t_hold from the stress column, not ramp_fraction
+  double creep_strain = std::numeric_limits<double>::quiet_NaN();  ///< from t_hold
+  double stress = std::numeric_limits<double>::quiet_NaN();  ///< median from t_hold
   primary_result primary;
   secondary_result secondary;
   tertiary_result tertiary;

@@ -25,6 +25,8 @@ json to_json(const stage_result& s) {
   j["window"] = num(s.window);
   j["rate_min"] = num(s.rate_min);
   j["t_rate_min"] = num(s.t_rate_min);
+  j["t_hold"] = num(s.t_hold);
+  j["hold_from_stress"] = s.hold_from_stress;
   j["creep_strain"] = num(s.creep_strain);
   j["stress"] = num(s.stress);
   j["primary"] = {{"pass", s.primary.pass},
@@ -100,6 +102,7 @@ json to_json(const analysis_options& o) {
           {"servo_ratio", o.servo_ratio},
           {"servo_time_fraction", o.servo_time_fraction},
           {"ramp_fraction", o.ramp_fraction},
+          {"hold_tolerance", o.hold_tolerance},
           {"burst_factor", o.burst_factor},
           {"rank_correlation_min", o.rank_correlation_min},
           {"stress_r2_min", o.stress_r2_min},

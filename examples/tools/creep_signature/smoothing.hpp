@@ -25,6 +25,10 @@ class smoothed_history {
   /// t is clamped to [t0, tN].
   double value(double t) const;
 
+  /// The unsmoothed piecewise-linear interpolant of the samples at t, clamped to [t0, tN]
+  /// (differences of it measure strains across a fast transient that a window would blur).
+  double raw(double t) const { return y0_ + interpolate(t - t0_); }
+
   /// dS/dt by central differences: (S(b) - S(a)) / (b - a), a = max(t0, t-h),
   /// b = min(tN, t+h); one-sided at the ends.
   double rate(double t) const;
