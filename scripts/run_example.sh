@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the main example end to end: the paper's first case, the uniaxial compression
-# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; 15 to 18
+# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; 13 to 18
 # minutes on two cores), then checks its creep signatures. Results in out/ucmct/
 # (override with RPTDEM_OUT). Installs what is missing, builds, runs.
 set -euo pipefail
@@ -14,9 +14,12 @@ cmake --build "$build" -j "$jobs" --target rptdem_ucmct rptdem_creep_signature
 "$build/examples/ucmct/rptdem_ucmct" --config examples/ucmct/ucmct.toml --preset default \
   --out "$out" "$@"
 # The verdict of physics.md 7.2 on every signature the UCMCT asks for (JSON; docs/ucmct.md
-# lists which are met); informative here, so it never fails the run.
+# lists which are met); informative here, so it never fails the run. Each stage's creep is
+# counted from the first row whose platen stress is within 0.5 % of the stage stress, as in
+# summary.json (creep.load_on_tol).
 "$build/examples/tools/rptdem_creep_signature" "$out/history.csv" --time t_lab_h \
-  --strain axial_strain --stress stress_target_Pa --cracks cracks_total --failure-column failed \
+  --strain axial_strain --stress axial_stress_Pa --stress-target stress_target_Pa \
+  --hold-tolerance 0.005 --cracks cracks_total --failure-column failed \
   --require primary:0-3 --require no-failure:0-3 --require no-tertiary:0-3 \
   --require secondary:0-4 --require tertiary:4 --require failure:4 --require crack-burst:4 \
   --require damage-correlation:0-4 --require creep-strain-increasing \

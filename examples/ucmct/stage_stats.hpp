@@ -1,7 +1,8 @@
-// stage_stats.hpp: the per-stage numbers of a creep stage from its recorded (t, strain)
-// rows (physics.md 7 conventions): instantaneous strain (the ramp), creep strain (the hold),
-// and the minimum of the smoothed strain rate, by central differences over a window of a
-// few per cent of the hold, on a uniform resampling (rows are unevenly spaced).
+// stage_stats.hpp: the per-stage numbers of a creep stage from its recorded (t, strain,
+// stress) rows (physics.md 7 conventions): instantaneous strain (until the platen stress
+// first comes within a tolerance of the stage stress), creep strain (from then on), and the
+// minimum of the smoothed strain rate, by central differences over a window of a few per
+// cent of the hold, on a uniform resampling (rows are unevenly spaced).
 #pragma once
 
 #include <algorithm>
@@ -15,11 +16,12 @@ namespace ucmct {
 struct sample_row {
   double t = 0.0;       ///< lab time [h]
   double strain = 0.0;  ///< axial strain [-]
+  double stress = std::numeric_limits<double>::quiet_NaN();  ///< platen stress [Pa]
 };
 
 struct stage_numbers {
-  double instantaneous_strain = 0.0;  ///< strain gained during the ramp [-]
-  double creep_strain = 0.0;          ///< strain gained during the hold [-]
+  double instantaneous_strain = 0.0;  ///< strain gained until the load is reached [-]
+  double creep_strain = 0.0;          ///< strain gained under the load [-]
   double min_rate_per_h = std::numeric_limits<double>::quiet_NaN();  ///< [1/h]
   double t_min_rate_h = std::numeric_limits<double>::quiet_NaN();    ///< from stage start [h]
 };
@@ -52,15 +54,28 @@ inline std::vector<sample_row> smoothed_rate(const std::vector<sample_row>& r, d
   return out;
 }
 
-/// Numbers of one stage from its rows: stage start t_start, ramp end t_ramp, stage end t_end.
-inline stage_numbers stage_summary(const std::vector<sample_row>& r, double t_start, double t_ramp,
+/// When the stage's load is on: the first row at or after t_start whose stress is within
+/// tol x |target| of the stage stress. A servo platen lags its ramp, so the end of the load
+/// step (t_ramp) can come before the stress is there (the rest of the loading would then
+/// count as creep), or after it (a little creep at the ramp's kappa would count as
+/// instantaneous). t_ramp when no row qualifies (no stress recorded, or never reached).
+inline double load_reached(const std::vector<sample_row>& r, double t_start, double t_ramp,
+                           double target, double tol) {
+  for (const auto& p : r)
+    if (p.t >= t_start && std::fabs(p.stress - target) <= tol * std::fabs(target)) return p.t;
+  return t_ramp;
+}
+
+/// Numbers of one stage from its rows: stage start t_start, load reached t_hold
+/// (load_reached()), stage end t_end.
+inline stage_numbers stage_summary(const std::vector<sample_row>& r, double t_start, double t_hold,
                                    double t_end, double window_fraction = 0.05) {
   stage_numbers s;
   if (r.size() < 2) return s;
-  const double e0 = interpolate(r, t_start), e1 = interpolate(r, t_ramp), e2 = interpolate(r, t_end);
+  const double e0 = interpolate(r, t_start), e1 = interpolate(r, t_hold), e2 = interpolate(r, t_end);
   s.instantaneous_strain = e1 - e0;
   s.creep_strain = e2 - e1;
-  const auto rate = smoothed_rate(r, t_ramp, t_end, window_fraction * (t_end - t_ramp));
+  const auto rate = smoothed_rate(r, t_hold, t_end, window_fraction * (t_end - t_hold));
   for (const auto& p : rate)
     if (!(p.strain >= s.min_rate_per_h)) {
       s.min_rate_per_h = p.strain;

@@ -252,8 +252,9 @@ struct stage_record {
 // the engine's state (the file's host version is the engine's, which engine::load reads).
 constexpr const char* checkpoint_kind = "rptdem-ucmct2d-creep";
 // 2: rate_watch keeps above_since; 3: short-term speeds, rate_watch strain floor;
-// 4: the servo criterion counts lab time below the stress, not steps.
-constexpr std::uint32_t ucmct_payload_version = 4;
+// 4: the servo criterion counts lab time below the stress, not steps; 5: rows keep the
+// platen stress (the load-reached time of a stage).
+constexpr std::uint32_t ucmct_payload_version = 5;
 constexpr int exit_stopped = 3;  ///< checkpoint.stop_after reached (a testing aid)
 
 /// The first key whose value differs between the configuration stored in a checkpoint and
@@ -397,6 +398,8 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   const double fail_rate_strain = cfg.get<double>("creep.fail_rate_min_strain");
   const auto extend = cfg.get<std::int64_t>("creep.last_stage_extend");
   const double kappa_hold = cfg.get<double>("host.kappa");
+  const double servo_tol = cfg.get<double>("creep.adapt_servo_tol");
+  const double load_on_tol = cfg.get<double>("creep.load_on_tol");
 
   engine::recorder<sim_t> rec;
   rec.add("stage", [&stage_now](const sim_t&) { return static_cast<double>(stage_now); });
@@ -425,10 +428,10 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   adapt.kappa_min = std::min(kappa_hold, cfg.get<double>("creep.kappa_min"));
   adapt.every = static_cast<std::uint64_t>(cfg.get<std::int64_t>("creep.adapt_every"));
   {
-    const double ru_max = cfg.get<double>("creep.adapt_ru"), tol = cfg.get<double>("creep.adapt_servo_tol");
-    adapt.utilisation = [&b, &target_now, ru_max, tol](const sim_t& x) {
+    const double ru_max = cfg.get<double>("creep.adapt_ru");
+    adapt.utilisation = [&b, &target_now, ru_max, servo_tol](const sim_t& x) {
       const double err = std::fabs(b.stress(x, face_top) - target_now) / target_now;
-      return std::max(x.unbalanced_ratio() / ru_max, err / tol);
+      return std::max(x.unbalanced_ratio() / ru_max, err / servo_tol);
     };
   }
   double prev_target = conf;
@@ -528,7 +531,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     if (ended && loading) sr.back().t_ramp = s.t_lab() / 3600.0;
     if (ended || s.step_count % every == 0) {
       rec.row(s);
-      rows.push_back({s.t_lab() / 3600.0, b.strain(s, 1)});
+      rows.push_back({s.t_lab() / 3600.0, b.strain(s, 1), b.stress(s, face_top)});
       prog.update({.stage = pr.done() ? "done" : pr.stages[ended ? pr.index - 1 : pr.index].name,
                    .fraction = ended ? 1.0 : pr.fraction(s), .strain = b.strain(s, 1),
                    .broken_bonds = static_cast<std::int64_t>(s.broken_bonds()),
@@ -561,8 +564,12 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     std::vector<ucmct::sample_row> mine;
     for (const auto& p : rows)
       if (p.t >= r.t0 - 1e-12 && p.t <= r.t_end + 1e-12) mine.push_back(p);
-    const auto n = ucmct::stage_summary(mine, r.t0, r.t_ramp, r.t_end);
-    for (const auto& p : ucmct::smoothed_rate(mine, r.t_ramp, r.t_end, 0.05 * (r.t_end - r.t_ramp)))
+    // The load is on once the platen stress is within creep.load_on_tol of the stage stress:
+    // instantaneous strain before, creep strain after.
+    const double t_hold = ucmct::load_reached(mine, r.t0, r.t_ramp, ratios[k] * st.sigma_peak,
+                                              load_on_tol);
+    const auto n = ucmct::stage_summary(mine, r.t0, t_hold, r.t_end);
+    for (const auto& p : ucmct::smoothed_rate(mine, t_hold, r.t_end, 0.05 * (r.t_end - t_hold)))
       rate_rows.push_back({static_cast<double>(k), p.t, p.strain});
     const bool last = k + 1 == sr.size();
     const std::uint64_t cracks_end = last ? s.broken_bonds() : sr[k + 1].cracks0;
@@ -571,6 +578,8 @@ int run(const io::config& cfg, const io::cli_options& opt) {
                       {"stress_Pa", ratios[k] * st.sigma_peak},
                       {"t_lab_start_h", r.t0},
                       {"duration_lab_h", r.t_end - r.t0},
+                      {"load_step_lab_h", r.t_ramp - r.t0},
+                      {"load_reached_lab_h", t_hold - r.t0},
                       {"instantaneous_strain", n.instantaneous_strain},
                       {"creep_strain", n.creep_strain},
                       {"min_strain_rate_per_h", n.min_rate_per_h},

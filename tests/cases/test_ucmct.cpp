@@ -228,6 +228,34 @@ TEST_SUITE("ucmct_stats") {
     for (std::size_t k = 1; k < rate.size(); ++k) CHECK(rate[k].strain <= rate[k - 1].strain);
   }
 
+  TEST_CASE("load_reached: a servo that lags its load step; creep strain from the load on") {
+    // Load step ends at 0.5 h, the stress reaches 50 MPa only at 1 h (linear from 0); elastic
+    // strain sigma / E, then 1e-5 / h of creep from 1 h to 24 h. Rows every 0.01 h.
+    const double sig = 50e6, E = 40e9, tol = 0.005;
+    std::vector<ucmct::sample_row> r;
+    for (int k = 0; k <= 2400; ++k) {
+      const double t = 0.01 * k, q = sig * std::min(1.0, t);
+      r.push_back({t, q / E + (t > 1.0 ? 1e-5 * (t - 1.0) : 0.0), q});
+    }
+    const double t_hold = ucmct::load_reached(r, 0.0, 0.5, sig, tol);
+    CHECK(t_hold == doctest::Approx(1.0).epsilon(1e-12));  // the 0.99 h row is 1 % short
+    const auto n = ucmct::stage_summary(r, 0.0, t_hold, 24.0);
+    CHECK(n.instantaneous_strain == doctest::Approx(sig / E).epsilon(1e-9));
+    // Creep strain from the load on: 23 h of 1e-5 / h; from the load step's end it would
+    // take in half the elastic strain.
+    CHECK(n.creep_strain == doctest::Approx(23.0 * 1e-5).epsilon(1e-9));
+    const auto by_step = ucmct::stage_summary(r, 0.0, 0.5, 24.0);
+    CHECK(by_step.creep_strain == doctest::Approx(23.0 * 1e-5 + 0.5 * sig / E).epsilon(1e-9));
+    // A load reached before the load step ends counts from then; never reached (or no
+    // stress recorded): the load step's end.
+    CHECK(ucmct::load_reached(r, 0.0, 2.0, sig, tol) == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(ucmct::load_reached(r, 0.0, 0.5, 2.0 * sig, tol) == 0.5);
+    std::vector<ucmct::sample_row> bare{{0.0, 0.0}, {1.0, 1e-3}, {2.0, 1.1e-3}};
+    CHECK(ucmct::load_reached(bare, 0.0, 1.0, sig, tol) == 1.0);
+    // Rows of the previous stage (t < t_start) are not this stage's load.
+    CHECK(ucmct::load_reached(r, 1.5, 1.5, sig, tol) == doctest::Approx(1.5).epsilon(1e-9));
+  }
+
   TEST_CASE("interpolate: ends clamp, interior is linear, unsorted input not assumed") {
     const std::vector<ucmct::sample_row> r{{0.0, 0.0}, {1.0, 2.0}, {3.0, 4.0}};
     CHECK(ucmct::interpolate(r, -1.0) == 0.0);
@@ -322,7 +350,8 @@ TEST_SUITE("ucmct_quick") {
     // its secondary value) and creep failure (exit code 0 = all met).
     const fs::path verdict = out / "signatures.json";
     const int rc = run(std::string("\"") + CHECKER_EXE + "\" \"" + (out / "history.csv").string() +
-                       "\" --time t_lab_h --strain axial_strain --stress stress_target_Pa"
+                       "\" --time t_lab_h --strain axial_strain --stress axial_stress_Pa"
+                       " --stress-target stress_target_Pa --hold-tolerance 0.005"
                        " --cracks cracks_total --failure-column failed --quiet"
                        " --require no-failure:0 --require no-tertiary:0 --require failure:1"
                        " --require tertiary:1 --require crack-burst:1 -o \"" +
@@ -340,6 +369,17 @@ TEST_SUITE("ucmct_quick") {
     MESSAGE("primary stage 0: " << s0.at("primary").dump());
     MESSAGE("tertiary stage 1: " << s1.at("tertiary").dump());
     CHECK(s0.at("primary").at("ratio").get<double>() > 1.0);
+    // Two implementations of one definition (creep from the first row within 0.5 % of the
+    // stage stress, unsmoothed): the program's summary and the checker agree.
+    for (std::size_t k = 0; k < 2; ++k) {
+      const auto& c = v.at("stages").at(k);
+      CHECK(c.at("hold_from_stress").get<bool>());
+      CHECK(c.at("creep_strain").get<double>() ==
+            doctest::Approx(stages[k].at("creep_strain").get<double>()).epsilon(1e-9));
+      CHECK(c.at("t_hold").get<double>() ==
+            doctest::Approx(stages[k].at("t_lab_start_h").get<double>() +
+                            stages[k].at("load_reached_lab_h").get<double>()).epsilon(1e-9));
+    }
     CHECK(s1.at("tertiary").at("rise_ratio").get<double>() >= 10.0);
     CHECK(s1.at("failure").at("pass").get<bool>());
   }
