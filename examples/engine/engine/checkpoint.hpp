@@ -10,6 +10,9 @@
 #include "engine/simulation.hpp"
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 namespace rptdem::engine {
@@ -41,13 +44,70 @@ void unflat(const std::vector<double>& f, std::vector<T>& v) {
       for (int k = 0; k < n; ++k) v[i][k] = f[i * n + static_cast<std::size_t>(k)];
   }
 }
-template <class W, class T>
-void put_vecs(W& w, const std::vector<T>& v) { w.put(flat(v)); }
-template <class R, class T>
-void get_vecs(R& r, std::vector<T>& v) {
-  std::vector<double> f;
-  r.get(f);
-  unflat(f, v);
+// The two directions of one field list (state_fields below): an archive adapter applies
+// `a(x)` to plain fields, `a.vecs(v)` to vectors of Eigen vectors (stored flat), `a.flag(b)`
+// to bools (one byte) and `a.count(n, what)` to a size the configuration fixes (written;
+// read back and checked). One list, so the writer and the reader cannot get out of step.
+template <class W>
+struct saver {
+  W& w;
+  template <class T>
+  void operator()(const T& x) { w.put(x); }
+  template <class T>
+  void vecs(const std::vector<T>& v) { w.put(flat(v)); }
+  void flag(bool b) { w.put(static_cast<std::uint8_t>(b ? 1 : 0)); }
+  void count(std::size_t n, const char*) { w.put(static_cast<std::uint64_t>(n)); }
+};
+template <class R>
+struct loader {
+  R& r;
+  template <class T>
+  void operator()(T& x) { r.get(x); }
+  template <class T>
+  void vecs(std::vector<T>& v) {
+    std::vector<double> f;
+    r.get(f);
+    unflat(f, v);
+  }
+  void flag(bool& b) { b = r.template get<std::uint8_t>() != 0; }
+  void count(std::size_t n, const char* what) {
+    if (r.template get<std::uint64_t>() != n)
+      throw std::runtime_error(std::string("engine checkpoint: ") + what +
+                               " count differs from the configuration");
+  }
+};
+
+// The simulation's dynamic state in archive order (S is Sim or const Sim).
+template <class S, class A>
+void state_fields(S& s, A& a) {
+  constexpr int dim = std::remove_const_t<S>::dim;
+  auto& P = s.P;
+  a.vecs(P.x); a.vecs(P.v); a.vecs(P.w); a.vecs(P.f); a.vecs(P.m);
+  a.vecs(P.acc); a.vecs(P.wacc); a.vecs(P.f_ext);
+  a(P.r); a(P.mass); a(P.inertia); a(P.id); a(P.flags); a(P.damage);
+  a.count(s.walls.size() * dim, "wall coordinate");  // the walls' origins, flat
+  for (auto& wl : s.walls)
+    for (int k = 0; k < dim; ++k) a(wl.origin[k]);
+  a.count(s.groups.size(), "wall group");
+  for (auto& g : s.groups) {
+    for (auto& x : g.axis) a(x);
+    for (int k = 0; k < dim; ++k) {
+      a(g.velocity[k]); a(g.displacement[k]); a(g.force[k]); a(g.stiffness[k]);
+    }
+    a(g.contacts);
+  }
+  a(s.step_count); a(s.t_mech); a(s.t_rpt); a(s.dt);
+  a(s.cracks_tension); a(s.cracks_shear); a(s.cracks); a(s.energy);
+  a(s.sum_contact_force); a(s.active_contacts); a(s.rebuilds);
+  a(s.contacts);
+  std::remove_const_t<S>::model::for_each_law(
+      [&](auto I) { a(s.pools.template get<decltype(I)::value>()); });
+  a(s.wcontacts); a(s.wstates);
+  a(s.next_id_); a(s.skin_); a(s.extra_cutoff_);
+  a.flag(s.contacts_built_); a.flag(s.need_rebuild_);
+  a.vecs(s.x_ref_); a.vecs(s.wall_ref_); a.vecs(s.cf_); a.vecs(s.cm1_);
+  a.vecs(s.cm2_); a(s.cev_); a(s.cbrk_); a.vecs(s.wf_); a.vecs(s.wm_);
+  a(s.csr_start_); a(s.csr_);
 }
 }  // namespace detail
 
@@ -60,73 +120,15 @@ std::string checkpoint_kind() {
 
 template <class Sim, class W>
 void save(const Sim& s, W& w) {
-  using namespace detail;
-  const auto& P = s.P;
-  put_vecs(w, P.x); put_vecs(w, P.v); put_vecs(w, P.w); put_vecs(w, P.f); put_vecs(w, P.m);
-  put_vecs(w, P.acc); put_vecs(w, P.wacc); put_vecs(w, P.f_ext);
-  w.put(P.r); w.put(P.mass); w.put(P.inertia); w.put(P.id); w.put(P.flags); w.put(P.damage);
-  std::vector<double> wo;
-  for (const auto& wl : s.walls)
-    for (int k = 0; k < Sim::dim; ++k) wo.push_back(wl.origin[k]);
-  w.put(wo);
-  w.put(static_cast<std::uint64_t>(s.groups.size()));
-  for (const auto& g : s.groups) {
-    for (const auto& a : g.axis) w.put(a);
-    for (int k = 0; k < Sim::dim; ++k) {
-      w.put(g.velocity[k]); w.put(g.displacement[k]); w.put(g.force[k]); w.put(g.stiffness[k]);
-    }
-    w.put(g.contacts);
-  }
-  w.put(s.step_count); w.put(s.t_mech); w.put(s.t_rpt); w.put(s.dt);
-  w.put(s.cracks_tension); w.put(s.cracks_shear); w.put(s.cracks); w.put(s.energy);
-  w.put(s.sum_contact_force); w.put(s.active_contacts); w.put(s.rebuilds);
-  w.put(s.contacts);
-  Sim::model::for_each_law([&](auto I) { w.put(s.pools.template get<decltype(I)::value>()); });
-  w.put(s.wcontacts); w.put(s.wstates);
-  w.put(s.next_id_); w.put(s.skin_); w.put(s.extra_cutoff_);
-  w.put(static_cast<std::uint8_t>(s.contacts_built_));
-  w.put(static_cast<std::uint8_t>(s.need_rebuild_));
-  put_vecs(w, s.x_ref_); put_vecs(w, s.wall_ref_); put_vecs(w, s.cf_); put_vecs(w, s.cm1_);
-  put_vecs(w, s.cm2_); w.put(s.cev_); w.put(s.cbrk_); put_vecs(w, s.wf_); put_vecs(w, s.wm_);
-  w.put(s.csr_start_); w.put(s.csr_);
+  detail::saver<W> a{w};
+  detail::state_fields(s, a);
   w.put(s.settings.kappa);  // dynamic once a stage adapts it (engine/kappa_adapt.hpp)
 }
 
 template <class Sim, class R>
 void load(Sim& s, R& r) {
-  using namespace detail;
-  auto& P = s.P;
-  get_vecs(r, P.x); get_vecs(r, P.v); get_vecs(r, P.w); get_vecs(r, P.f); get_vecs(r, P.m);
-  get_vecs(r, P.acc); get_vecs(r, P.wacc); get_vecs(r, P.f_ext);
-  r.get(P.r); r.get(P.mass); r.get(P.inertia); r.get(P.id); r.get(P.flags); r.get(P.damage);
-  std::vector<double> wo;
-  r.get(wo);
-  if (wo.size() != s.walls.size() * Sim::dim)
-    throw std::runtime_error("engine checkpoint: wall count differs from the configured walls");
-  for (std::size_t i = 0; i < s.walls.size(); ++i)
-    for (int k = 0; k < Sim::dim; ++k) s.walls[i].origin[k] = wo[i * Sim::dim + static_cast<std::size_t>(k)];
-  const auto ng = r.template get<std::uint64_t>();
-  if (ng != s.groups.size())
-    throw std::runtime_error("engine checkpoint: wall group count differs from the configuration");
-  for (auto& g : s.groups) {
-    for (auto& a : g.axis) r.get(a);
-    for (int k = 0; k < Sim::dim; ++k) {
-      r.get(g.velocity[k]); r.get(g.displacement[k]); r.get(g.force[k]); r.get(g.stiffness[k]);
-    }
-    r.get(g.contacts);
-  }
-  r.get(s.step_count); r.get(s.t_mech); r.get(s.t_rpt); r.get(s.dt);
-  r.get(s.cracks_tension); r.get(s.cracks_shear); r.get(s.cracks); r.get(s.energy);
-  r.get(s.sum_contact_force); r.get(s.active_contacts); r.get(s.rebuilds);
-  r.get(s.contacts);
-  Sim::model::for_each_law([&](auto I) { r.get(s.pools.template get<decltype(I)::value>()); });
-  r.get(s.wcontacts); r.get(s.wstates);
-  r.get(s.next_id_); r.get(s.skin_); r.get(s.extra_cutoff_);
-  s.contacts_built_ = r.template get<std::uint8_t>() != 0;
-  s.need_rebuild_ = r.template get<std::uint8_t>() != 0;
-  get_vecs(r, s.x_ref_); get_vecs(r, s.wall_ref_); get_vecs(r, s.cf_); get_vecs(r, s.cm1_);
-  get_vecs(r, s.cm2_); r.get(s.cev_); r.get(s.cbrk_); get_vecs(r, s.wf_); get_vecs(r, s.wm_);
-  r.get(s.csr_start_); r.get(s.csr_);
+  detail::loader<R> a{r};
+  detail::state_fields(s, a);
   if (r.version() >= 2) {
     const double kappa = r.template get<double>();
     if (kappa != s.settings.kappa) {
