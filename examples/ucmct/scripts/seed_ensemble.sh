@@ -16,15 +16,16 @@ exe="$build/examples/ucmct/rptdem_ucmct"
 mkdir -p "$out"
 csv="$out/seed_ensemble.csv"
 echo "seed,sigma_peak_Pa,E_Pa,nu,stage,stress_ratio,creep_strain,min_strain_rate_per_h,duration_lab_h,failed" > "$csv"
+# num FILE KEY: a number from summary.json (one line per key, the keys used here unique there).
+num() { sed -n "s/^ *\"$2\": \([-0-9.eE+]*\),\{0,1\}$/\1/p" "$1"; }
 for k in $(seq 1 "$n"); do
   d="$out/seed_$k"
   "$exe" --config "$here/ucmct.toml" --quiet --out "$d" \
     --set sample.seed="$k" --set hybrid.seed="$k" "$@"
-  # The short-term numbers from summary.json (one line per key, keys unique there), the
-  # stage rows from stages.csv (stage,stress_ratio,stress_Pa,duration_lab_h,inst,creep,
-  # min_rate,cracks,failed).
-  num() { sed -n "s/^ *\"$1\": \([-0-9.eE+]*\),\{0,1\}$/\1/p" "$d/summary.json"; }
-  st="$(num sigma_peak_Pa),$(num young_modulus_Pa),$(num poisson_ratio)"
+  # The short-term numbers, then the stage rows from stages.csv (stage,stress_ratio,
+  # stress_Pa,duration_lab_h,inst,creep,min_rate,cracks,failed).
+  j="$d/summary.json"
+  st="$(num "$j" sigma_peak_Pa),$(num "$j" young_modulus_Pa),$(num "$j" poisson_ratio)"
   awk -F, -v k="$k" -v st="$st" 'NR > 1 { print k "," st "," $1 "," $2 "," $6 "," $7 "," $4 "," $9 }' \
     "$d/stages.csv" >> "$csv"
 done
