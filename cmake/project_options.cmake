@@ -1,6 +1,15 @@
 # Options for the project's own code (tests, examples, benchmarks); never for consumers.
 add_library(rptdem_project_options INTERFACE)
 target_compile_options(rptdem_project_options INTERFACE -Wall -Wextra -Wpedantic -Werror)
+# No fused multiply-add contraction: where the CPU has FMA the compiler would fuse a * b + c
+# by its own choice, so builds for different CPUs or flags would round differently, and a
+# chaotic DEM run would then differ from step one. With it off, -march=native (below), -O2 and
+# -O3 give bit-identical runs (docs/engine.md, Determinism).
+target_compile_options(rptdem_project_options INTERFACE -ffp-contract=off)
+option(RPTDEM_NATIVE "Tune the project's own binaries for the building CPU (-march=native)" OFF)
+if(RPTDEM_NATIVE)
+  target_compile_options(rptdem_project_options INTERFACE -march=native)
+endif()
 if(RPTDEM_SANITIZE)
   target_compile_options(rptdem_project_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -9,7 +9,7 @@ bash scripts/install_deps.sh
 jobs=$(nproc 2> /dev/null || echo 2)
 build=${RPTDEM_BUILD_DIR:-build}
 out=${RPTDEM_OUT:-out/ucmct}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRPTDEM_NATIVE=ON > /dev/null
 cmake --build "$build" -j "$jobs" --target rptdem_ucmct rptdem_creep_signature
 "$build/examples/ucmct/rptdem_ucmct" --config examples/ucmct/ucmct.toml --preset default \
   --out "$out" "$@"

@@ -8,7 +8,7 @@ bash scripts/install_deps.sh
 jobs=$(nproc 2> /dev/null || echo 2)
 build=${RPTDEM_BUILD_DIR:-build}
 
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRPTDEM_NATIVE=ON > /dev/null
 cmake --build "$build" -j "$jobs"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
 

@@ -87,6 +87,16 @@ TEST_CASE("progress: steps per second and ETA come from the clock") {
   const std::string t = h.text().substr(s.size());
   CHECK(t.find("next") != std::string::npos);
   CHECK(t.find("ETA") == std::string::npos);
+  // Under 1 % done (a creep stage's load step: wall seconds, hardly any lab time) the
+  // extrapolation would read days: no ETA either, until 1 % is done.
+  h.t = 131;
+  h.p.update({.stage = "next", .fraction = 2e-5, .step = 7600});
+  const std::string u = h.text().substr(s.size() + t.size());
+  CHECK(u.find("next") != std::string::npos);
+  CHECK(u.find("ETA") == std::string::npos);
+  h.t = 151;  // 40 s in the stage, 2 % done -> 1960 s to go
+  h.p.update({.stage = "next", .fraction = 0.02, .step = 12600});
+  CHECK(h.text().substr(s.size() + t.size() + u.size()).find("ETA 0:32:40") != std::string::npos);
 }
 
 TEST_CASE("progress: quiet prints nothing") {

@@ -650,7 +650,25 @@ class simulation {
     }
   }
 
-  void evaluate_pairs() {
+  // The second ball of a contact is anywhere in the particle arrays, and its loads missed the
+  // cache (17 % of the contact loop in the profile): fetch it, and the contact's law state,
+  // 8 contacts ahead (16, and the first ball too, gained nothing). Prefetches change no value.
+  static constexpr std::size_t prefetch_ahead = 8;
+  void prefetch_contact(const pair_contact& k) const {
+    __builtin_prefetch(&P.x[k.j]);
+    __builtin_prefetch(&P.v[k.j]);
+    __builtin_prefetch(&P.w[k.j]);
+    __builtin_prefetch(&P.r[k.j]);
+    __builtin_prefetch(&P.mass[k.j]);
+    model::dispatch(k.h.model, [&](auto I) {
+      constexpr std::size_t L = decltype(I)::value;
+      __builtin_prefetch(&pools.template get<L>()[k.h.index]);
+    });
+  }
+
+  // Flattened: the laws' bodies are inlined into the loop, with no call or spill per
+  // contact (7 % faster in the A/B of docs/engine.md, results bit-identical).
+  [[gnu::flatten]] void evaluate_pairs() {
     const std::size_t nc = contacts.size();
     const std::size_t nb = block_count(nc);
     std::vector<std::array<double, 6>> part(nb);
@@ -664,6 +682,7 @@ class simulation {
       const std::size_t lo = static_cast<std::size_t>(bb) * reduce_block;
       const std::size_t hi = std::min(nc, lo + reduce_block);
       for (std::size_t c = lo; c < hi; ++c) {
+        if (c + prefetch_ahead < nc) prefetch_contact(contacts[c + prefetch_ahead]);
         auto& k = contacts[c];
         const vec_t xj = periodic ? vec_t(P.x[k.j] + shift_of(k.image)) : P.x[k.j];
         if (k.h.model == lm_model_id && !k.active &&

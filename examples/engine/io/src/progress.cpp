@@ -65,10 +65,11 @@ void progress::print(const progress_status& s, bool final_line) {
   last_t_ = t;
   last_step_ = s.step;
   double eta = std::numeric_limits<double>::quiet_NaN();
-  // Extrapolate only after some time in the stage: at its first print the elapsed time is ~0
-  // and the ETA would read 0:00:00.
+  // Extrapolate only after some time in the stage and 1 % of it: at its first print the
+  // elapsed time is ~0 and the ETA would read 0:00:00; in a creep stage's load step, which
+  // takes seconds of wall time but hardly any of the stage's lab time, it would read days.
   const double in_stage = t - stage_t0_;
-  if (std::isfinite(s.fraction) && s.fraction > 0 && s.fraction <= 1 && !final_line &&
+  if (std::isfinite(s.fraction) && s.fraction >= 0.01 && s.fraction <= 1 && !final_line &&
       in_stage >= 0.5)
     eta = in_stage * (1 - s.fraction) / s.fraction;
   std::string line = format(s, rate_, eta);
