@@ -667,7 +667,7 @@ class simulation {
   }
 
   // Flattened: the laws' bodies are inlined into the loop, with no call or spill per
-  // contact (7 % faster in the A/B of docs/engine.md, results bit-identical).
+  // contact (B/A 0.95, median of 3 rounds of benchmarks/engine/ab_ucmct.sh; bit-identical).
   [[gnu::flatten]] void evaluate_pairs() {
     const std::size_t nc = contacts.size();
     const std::size_t nb = block_count(nc);
