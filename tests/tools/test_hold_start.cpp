@@ -98,6 +98,23 @@ TEST_CASE("load never reached, or no stress columns: ramp_fraction, with a note"
   CHECK(b.notes.front().find("needs the stress and stress-target columns") != std::string::npos);
 }
 
+TEST_CASE("load reached only after the failure cut: ramp_fraction, with a note") {
+  analysis_options opt;
+  opt.hold_tolerance = 0.005;
+  auto s = lagging_stage(30.0);  // the stress reaches sigma at 30 h ...
+  for (double t : s.time) s.failure_flag.push_back(t >= 20.0 ? 1.0 : 0.0);  // ... failed at 20 h
+  const auto r = analyse_stage(s, opt);
+  REQUIRE(r.analysed);
+  REQUIRE(r.failure.failed);
+  CHECK(r.t_end <= 20.0);  // the cut keeps rows up to the failure time
+  CHECK_FALSE(r.hold_from_stress);
+  CHECK(r.t_hold == doctest::Approx(r.t_begin + opt.ramp_fraction * r.duration).epsilon(1e-12));
+  const bool noted = std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+    return n.find("after the failure cut") != std::string::npos;
+  });
+  CHECK(noted);
+}
+
 TEST_CASE("hold_tolerance out of range is an error naming it") {
   analysis_options opt;
   opt.hold_tolerance = -0.01;

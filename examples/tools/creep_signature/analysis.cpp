@@ -449,6 +449,10 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
                         " exceeds the smoothing window " + fmt(r.window));
   }
   r.hold_from_stress = !std::isnan(t_load) && t_load <= v.t1;
+  if (!std::isnan(t_load) && t_load > v.t1)
+    r.notes.push_back("the stress came within hold_tolerance of its target only at t = " +
+                      fmt(t_load) + ", after the failure cut at " + fmt(v.t1) +
+                      ": the load is taken to be on after ramp_fraction x T_k");
   r.t_hold = r.hold_from_stress ? t_load : v.t0 + opt.ramp_fraction * v.span;
   // Unsmoothed: most primary strain comes within a window of the load (docs/creep_signature.md).
   r.creep_strain = v.strain->raw(v.t1) - v.strain->raw(r.t_hold);
