@@ -390,12 +390,14 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
   r.t_end = s.time.back();
 
   const double t_load = load_reached(s, opt);
-  if (opt.hold_tolerance > 0.0 && std::isnan(t_load))
-    r.notes.push_back(s.stress.empty() || s.stress_target.empty()
-                          ? "hold_tolerance needs the stress and stress-target columns: the load "
-                            "is taken to be on after ramp_fraction x T_k"
-                          : "the stress never came within hold_tolerance of its target: the "
-                            "load is taken to be on after ramp_fraction x T_k");
+  // Every way the stress cannot place the hold start ends in the same fallback.
+  const std::string fallback = ": the load is taken to be on after ramp_fraction x T_k";
+  if (opt.hold_tolerance > 0.0 && std::isnan(t_load)) {
+    const bool columns = !s.stress.empty() && !s.stress_target.empty();
+    r.notes.push_back((columns ? "the stress never came within hold_tolerance of its target"
+                               : "hold_tolerance needs the stress and stress-target columns") +
+                      fallback);
+  }
   r.failure = direct_failure(s, opt, t_load);
   series strain = cut(s.time, s.strain, r.failure.failed ? r.failure.time : nan);
   auto usable = [&](const series& x) {
@@ -451,8 +453,7 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
   r.hold_from_stress = !std::isnan(t_load) && t_load <= v.t1;
   if (!std::isnan(t_load) && t_load > v.t1)
     r.notes.push_back("the stress came within hold_tolerance of its target only at t = " +
-                      fmt(t_load) + ", after the failure cut at " + fmt(v.t1) +
-                      ": the load is taken to be on after ramp_fraction x T_k");
+                      fmt(t_load) + ", after the failure cut at " + fmt(v.t1) + fallback);
   r.t_hold = r.hold_from_stress ? t_load : v.t0 + opt.ramp_fraction * v.span;
   // Unsmoothed: most primary strain comes within a window of the load (docs/creep_signature.md).
   r.creep_strain = v.strain->raw(v.t1) - v.strain->raw(r.t_hold);
