@@ -8,7 +8,8 @@ add_library(rptdem_creep_signature_lib STATIC
   creep_signature/smoothing.cpp
   creep_signature/analysis.cpp
   creep_signature/requirements.cpp
-  creep_signature/report.cpp)
+  creep_signature/report.cpp
+  creep_signature/ensemble.cpp)
 target_include_directories(rptdem_creep_signature_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(rptdem_creep_signature_lib PUBLIC cxx_std_20)
 # rptdem::rptdem for core/parameter_error.hpp (option validation, as every law's validate()).
@@ -18,6 +19,11 @@ target_link_libraries(rptdem_creep_signature_lib
 
 add_executable(rptdem_creep_signature creep_signature_main.cpp)
 target_link_libraries(rptdem_creep_signature PRIVATE rptdem_creep_signature_lib CLI11::CLI11
+                      rptdem_project_options)
+
+# The stage-wise mean of several realisations, as a history the checker reads.
+add_executable(rptdem_history_mean history_mean_main.cpp)
+target_link_libraries(rptdem_history_mean PRIVATE rptdem_creep_signature_lib CLI11::CLI11
                       rptdem_project_options)
 
 if(RPTDEM_BUILD_TESTS)
@@ -69,4 +75,27 @@ if(RPTDEM_BUILD_TESTS)
   rptdem_cli_test(bad_requirement 2 ${_csv} ${_base} --require primery:0)
   rptdem_cli_test(bad_option 2 ${_csv} ${_base} --window-fraction -1)
   rptdem_cli_test(no_arguments 2)
+
+  # rptdem_history_mean on the two CSVs above (stage 4 failed in both, so it is left out);
+  # the checker then finds the mean's hold stages still primary and secondary.
+  set(_mean ${CMAKE_CURRENT_BINARY_DIR}/synthetic_mean.csv)
+  set(_mean_cols --time time_s --strain strain --stage stage --failure-column failed
+                 --cracks cracks --stress stress_MPa)
+  function(rptdem_mean_test name rc)
+    string(REPLACE ";" "|" _args "${ARGN}")
+    add_test(NAME history_mean_cli_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:rptdem_history_mean>|${_args}"
+                     -DEXPECT=${rc} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit.cmake)
+    set_tests_properties(history_mean_cli_${name} PROPERTIES
+                         FIXTURES_REQUIRED creep_signature_csv)
+  endfunction()
+  rptdem_mean_test(two 0 ${_csv} ${_noisy} ${_mean_cols} -o ${_mean})
+  set_tests_properties(history_mean_cli_two PROPERTIES FIXTURES_SETUP history_mean_csv)
+  rptdem_mean_test(one_history 2 ${_csv} ${_mean_cols})
+  rptdem_mean_test(missing_column 2 ${_csv} ${_noisy} --time time_s --strain eps)
+  rptdem_cli_test(mean_met 0 ${_mean} ${_base} --require primary:0-3 --require secondary:0-3
+                  --require no-tertiary:all --require creep-strain-increasing
+                  --require stress-dependence)
+  set_tests_properties(creep_signature_cli_mean_met PROPERTIES
+                       FIXTURES_REQUIRED "creep_signature_csv;history_mean_csv")
 endif()

@@ -1,6 +1,7 @@
 // rptdem_creep_signature: checks a history CSV for the creep-stage signatures of
 // physics.md 7.2 and prints the verdict as JSON. Exit codes: 0 every --require met (or none
 // given), 1 at least one not met, 2 bad usage or input. Documented in docs/creep_signature.md.
+#include "cli_columns.hpp"
 #include "creep_signature/analysis.hpp"
 #include "creep_signature/history.hpp"
 #include "creep_signature/report.hpp"
@@ -44,25 +45,14 @@ int main(int argc, char** argv) {
                "CSV, after physics.md 7.2; verdict as JSON on stdout."};
   std::string file;
   column_names cols;
-  cols.stage = "stage";
   bool single_stage = false, quiet = false;
   std::string output;
   std::vector<std::string> require;
   analysis_options opt;
 
   app.add_option("history", file, "history CSV (header line, comma-separated)")->required();
-  app.add_option("--time", cols.time, "time column (any unit; rates are per that unit)")
-      ->required();
-  app.add_option("--strain", cols.strain, "strain column (dimensionless)")->required();
-  app.add_option("--stage", cols.stage, "stage column (integer ids)")
-      ->capture_default_str();
+  add_column_options(app, cols);
   app.add_flag("--single-stage", single_stage, "no stage column: the history is stage 0");
-  app.add_option("--failure-column", cols.failure_flag,
-                 "failure flag column (non-zero = failed); replaces strain divergence");
-  app.add_option("--cracks", cols.cracks, "cumulative crack count column");
-  app.add_option("--stress", cols.stress, "stress column (stage stress, stress dependence)");
-  app.add_option("--stress-target", cols.stress_target,
-                 "servo target column; with --stress enables the servo failure criterion");
   app.add_option("--failure-strain", opt.failure_strain, "strain that counts as failure");
   app.add_option("--require", require,
                  "SIGNATURE[:STAGES], e.g. primary:0-3 tertiary:4 failure:last no-failure:0-3 "

@@ -83,6 +83,34 @@ TEST_CASE("stress dependence: off the exponential, too few stages, non-positive 
   }
 }
 
+TEST_CASE("stress dependence over chosen stages (stress-dependence:1-3)") {
+  // Stage 0 creeps 5x faster than the exponential through stages 1-3 (a first stage loaded
+  // from zero): over all four stages the fit fails and creep strain is not increasing; over
+  // stages 1-3 the line is exact (slope k, R^2 = 1).
+  const double b0 = 1e-6, k = 0.08;
+  std::vector<double> rates{5.0 * b0 * std::exp(k * 20.0)};
+  for (int s = 2; s <= 4; ++s) rates.push_back(b0 * std::exp(k * 10.0 * s));
+  const auto a = analyse(multistage(rates), analysis_options{});
+  CHECK_FALSE(a.stress.pass);
+  CHECK_FALSE(a.stress.creep_strain_increasing);
+  auto run = [&](const char* spec) { return check(parse_requirement(spec), a); };
+  CHECK_FALSE(run("stress-dependence").met);
+  const auto sub = run("stress-dependence:1-3");
+  CHECK(sub.met);
+  CHECK(sub.stages == std::vector<long>{1, 2, 3});
+  REQUIRE(sub.fit.has_value());
+  CHECK(sub.fit->stage_ids == std::vector<long>{1, 2, 3});
+  CHECK(sub.fit->slope == doctest::Approx(k).epsilon(1e-6));
+  CHECK(sub.fit->r2 == doctest::Approx(1.0).epsilon(1e-9));
+  CHECK_FALSE(run("creep-strain-increasing").met);
+  CHECK(run("creep-strain-increasing:1-3").met);
+  CHECK_FALSE(run("no-stress-dependence:1-3").met);
+  CHECK_FALSE(run("stress-dependence:1-2").met);  // two stages: fewer than stress_stages_min
+  const auto missing = run("stress-dependence:1-3,7");
+  CHECK_FALSE(missing.met);
+  CHECK(missing.missing_stages == std::vector<long>{7});
+}
+
 TEST_CASE("requirements: grammar") {
   const auto r = parse_requirement("no-failure:0-3,5,last");
   CHECK(r.sig == signature::failure);
@@ -93,9 +121,11 @@ TEST_CASE("requirements: grammar") {
   CHECK(r.stages[1].lo == 5);
   CHECK(r.stages[2].k == stage_selector::kind::last);
   CHECK(parse_requirement("stress-dependence").sig == signature::stress_dependence);
+  CHECK(parse_requirement("stress-dependence").stages.empty());  // every stage
+  CHECK(parse_requirement("creep-strain-increasing:1-3").stages[0].hi == 3);
   CHECK(parse_requirement("tertiary:all").stages[0].k == stage_selector::kind::all);
   for (const char* bad : {"primery:0", "primary", "primary:", "primary:a", "primary:3-1",
-                          "stress-dependence:0", "tertiary:1-x", "failure:0,,1"})
+                          "stress-dependence:", "tertiary:1-x", "failure:0,,1"})
     CHECK_THROWS_AS(parse_requirement(bad), input_error);
 }
 
@@ -126,6 +156,7 @@ TEST_CASE("requirements: met, failed, missing and unanalysed stages") {
   CHECK(run("primary:first").met);
   CHECK_FALSE(run("primary:last").met);
   CHECK_FALSE(run("stress-dependence").met);  // no stress column: not evaluated
+  CHECK_FALSE(run("stress-dependence:0-1").met);
 }
 
 TEST_CASE("JSON verdict: structure, nulls for undefined numbers, verdict from requirements") {

@@ -79,22 +79,6 @@ series cut(const std::vector<double>& t, const std::vector<double>& y, double t_
   return s;
 }
 
-// The first time the stage's load is on (hold_tolerance): the first row whose stress is
-// within the tolerance of the stage stress, the median of the target column (so a target
-// column that follows the ramp gives the same time as one that holds the stage value).
-// NaN when not asked for, or never reached.
-double load_reached(const stage_rows& s, const analysis_options& opt) {
-  if (!(opt.hold_tolerance > 0.0) || s.stress.empty() || s.stress_target.empty()) return nan;
-  std::vector<double> finite;
-  for (double x : s.stress_target)
-    if (std::isfinite(x)) finite.push_back(x);
-  const double target = median(finite);
-  if (!(std::fabs(target) > 0.0)) return nan;
-  for (std::size_t i = 0; i < s.time.size(); ++i)
-    if (std::fabs(s.stress[i] - target) <= opt.hold_tolerance * std::fabs(target)) return s.time[i];
-  return nan;
-}
-
 // Failure criteria that need no rate: the flag column, non-finite strain, the failure
 // strain, the servo criterion (from the time the load is on, t_hold). The earliest one wins.
 failure_result direct_failure(const stage_rows& s, const analysis_options& opt, double t_hold) {
@@ -363,12 +347,7 @@ double rank_correlation(const std::vector<double>& a, const std::vector<double>&
   return sab / std::sqrt(saa * sbb);
 }
 
-stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
-  stage_result r;
-  r.id = in.id;
-  r.rows = in.time.size();
-
-  // Sort by time; optional columns follow their rows.
+stage_rows sorted_by_time(const stage_rows& in) {
   std::vector<std::size_t> order(in.time.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
@@ -380,8 +359,16 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
     for (std::size_t i : order) y.push_back(x[i]);
     return y;
   };
-  stage_rows s{in.id, permute(in.time), permute(in.strain), permute(in.failure_flag),
-               permute(in.cracks), permute(in.stress), permute(in.stress_target)};
+  return {in.id,          permute(in.time),   permute(in.strain), permute(in.failure_flag),
+          permute(in.cracks), permute(in.stress), permute(in.stress_target)};
+}
+
+stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
+  stage_result r;
+  r.id = in.id;
+  r.rows = in.time.size();
+
+  const stage_rows s = sorted_by_time(in);
   if (s.time.empty()) {
     r.notes.push_back("no rows");
     return r;
@@ -389,7 +376,7 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
   r.t_begin = s.time.front();
   r.t_end = s.time.back();
 
-  const double t_load = load_reached(s, opt);
+  const double t_load = load_on_time(s, opt.hold_tolerance);
   // Every way the stress cannot place the hold start ends in the same fallback.
   const std::string fallback = ": the load is taken to be on after ramp_fraction x T_k";
   if (opt.hold_tolerance > 0.0 && std::isnan(t_load)) {
@@ -473,13 +460,19 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
   return r;
 }
 
-analysis_result analyse(const history& h, const analysis_options& opt) {
-  opt.validate();
-  analysis_result out;
-  out.rows_read = h.rows_read;
-  out.rows_dropped = h.rows_dropped;
-  out.malformed_rows = h.malformed_rows;
+double load_on_time(const stage_rows& s, double hold_tolerance) {
+  if (!(hold_tolerance > 0.0) || s.stress.empty() || s.stress_target.empty()) return nan;
+  std::vector<double> finite;
+  for (double x : s.stress_target)
+    if (std::isfinite(x)) finite.push_back(x);
+  const double target = median(finite);
+  if (!(std::fabs(target) > 0.0)) return nan;
+  for (std::size_t i = 0; i < s.time.size(); ++i)
+    if (std::fabs(s.stress[i] - target) <= hold_tolerance * std::fabs(target)) return s.time[i];
+  return nan;
+}
 
+std::vector<stage_rows> split_stages(const history& h) {
   std::map<long, stage_rows> by_stage;
   for (std::size_t i = 0; i < h.time.size(); ++i) {
     auto& s = by_stage[h.stage[i]];
@@ -491,13 +484,22 @@ analysis_result analyse(const history& h, const analysis_options& opt) {
     if (!h.stress.empty()) s.stress.push_back(h.stress[i]);
     if (!h.stress_target.empty()) s.stress_target.push_back(h.stress_target[i]);
   }
-  for (const auto& [id, rows] : by_stage) out.stages.push_back(analyse_stage(rows, opt));
+  std::vector<stage_rows> out;
+  for (auto& entry : by_stage) out.push_back(std::move(entry.second));
+  return out;
+}
 
-  auto& sd = out.stress;
-  if (h.stress.empty()) return out;
+stress_dependence_result stress_dependence(const std::vector<stage_result>& stages,
+                                           const analysis_options& opt,
+                                           const std::vector<long>& only) {
+  stress_dependence_result sd;
   sd.evaluated = true;
+  auto selected = [&](long id) {
+    return only.empty() || std::find(only.begin(), only.end(), id) != only.end();
+  };
   std::vector<double> x, y;
-  for (const auto& s : out.stages) {
+  for (const auto& s : stages) {
+    if (!selected(s.id)) continue;
     if (!s.analysed || !std::isfinite(s.stress)) {
       sd.notes.push_back("stage " + std::to_string(s.id) + " left out: not analysed or no stress");
       continue;
@@ -535,8 +537,8 @@ analysis_result analyse(const history& h, const analysis_options& opt) {
 
   // A failed stage's creep strain is cut short at failure: it is not comparable.
   std::vector<std::pair<double, double>> sc;  // (stress, creep strain)
-  for (const auto& s : out.stages)
-    if (s.analysed && !s.failure.failed && std::isfinite(s.stress) &&
+  for (const auto& s : stages)
+    if (selected(s.id) && s.analysed && !s.failure.failed && std::isfinite(s.stress) &&
         std::isfinite(s.creep_strain))
       sc.emplace_back(s.stress, s.creep_strain);
   std::sort(sc.begin(), sc.end());
@@ -544,6 +546,20 @@ analysis_result analyse(const history& h, const analysis_options& opt) {
   for (std::size_t i = 1; i < sc.size(); ++i)
     if (!(sc[i].first > sc[i - 1].first && sc[i].second > sc[i - 1].second))
       sd.creep_strain_increasing = false;
+  return sd;
+}
+
+analysis_result analyse(const history& h, const analysis_options& opt) {
+  opt.validate();
+  analysis_result out;
+  out.rows_read = h.rows_read;
+  out.rows_dropped = h.rows_dropped;
+  out.malformed_rows = h.malformed_rows;
+  for (const auto& rows : split_stages(h)) out.stages.push_back(analyse_stage(rows, opt));
+
+  out.options = opt;
+  if (h.stress.empty()) return out;
+  out.stress = stress_dependence(out.stages, opt);
   return out;
 }
 

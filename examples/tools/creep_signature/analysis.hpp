@@ -131,7 +131,8 @@ struct stress_dependence_result {
 
 struct analysis_result {
   std::vector<stage_result> stages;  ///< sorted by stage id
-  stress_dependence_result stress;
+  stress_dependence_result stress;   ///< over every stage (stress_dependence() below)
+  analysis_options options;          ///< the thresholds used (requirements refit subsets)
   std::size_t rows_read = 0, rows_dropped = 0, malformed_rows = 0;
 };
 
@@ -142,6 +143,25 @@ struct stage_rows {
   std::vector<double> time, strain, failure_flag, cracks, stress, stress_target;
 };
 stage_result analyse_stage(const stage_rows& rows, const analysis_options& opt);
+
+/// The rows in time order (stable); the optional columns follow their rows.
+stage_rows sorted_by_time(const stage_rows& rows);
+
+/// The history's rows grouped by stage, sorted by stage id (rows in file order).
+std::vector<stage_rows> split_stages(const history& h);
+
+/// The first time a stage's load is on: the first row whose stress is within
+/// hold_tolerance x |target| of the target, the median of the target column (so a target
+/// that follows the ramp gives the same time as one that holds the stage value). NaN when
+/// hold_tolerance is 0, a column is missing, or the stress never comes within it.
+double load_on_time(const stage_rows& s, double hold_tolerance);
+
+/// The stress dependence (physics.md 7.2 (i), (ii)) over the analysed stages whose ids are in
+/// `only` (every stage when empty): the least-squares line of ln(rate_min) against stress
+/// and whether creep strain increases with stress (unfailed stages).
+stress_dependence_result stress_dependence(const std::vector<stage_result>& stages,
+                                           const analysis_options& opt,
+                                           const std::vector<long>& only = {});
 
 /// Splits the history by stage, analyses each stage, then the stress dependence.
 analysis_result analyse(const history& h, const analysis_options& opt);

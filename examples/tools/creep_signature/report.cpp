@@ -77,14 +77,16 @@ json to_json(const stress_dependence_result& s) {
 }
 
 json to_json(const requirement_result& r) {
-  return {{"spec", r.req.spec},
-          {"signature", to_string(r.req.sig)},
-          {"negated", r.req.negated},
-          {"met", r.met},
-          {"stages", r.stages},
-          {"failed_stages", r.failed_stages},
-          {"missing_stages", r.missing_stages},
-          {"unanalysed_stages", r.unanalysed_stages}};
+  json j = {{"spec", r.req.spec},
+            {"signature", to_string(r.req.sig)},
+            {"negated", r.req.negated},
+            {"met", r.met},
+            {"stages", r.stages},
+            {"failed_stages", r.failed_stages},
+            {"missing_stages", r.missing_stages},
+            {"unanalysed_stages", r.unanalysed_stages}};
+  if (r.fit) j["fit"] = to_json(*r.fit);
+  return j;
 }
 
 json to_json(const analysis_options& o) {

@@ -103,10 +103,7 @@ requirement parse_requirement(const std::string& spec) {
     bad(spec, "unknown signature '" + name + "' (known: " + known + ", each optionally no-)");
   }
   r.sig = it->sig;
-  if (is_global(r.sig)) {
-    if (colon != std::string::npos) bad(spec, std::string(it->name) + " takes no stages");
-    return r;
-  }
+  if (is_global(r.sig) && colon == std::string::npos) return r;  // over every stage
   if (colon == std::string::npos || colon + 1 == spec.size())
     bad(spec, "stages missing (e.g. " + std::string(it->name) + ":0-3)");
   std::string list = spec.substr(colon + 1);
@@ -125,7 +122,7 @@ requirement parse_requirement(const std::string& spec) {
 requirement_result check(const requirement& r, const analysis_result& a) {
   requirement_result out;
   out.req = r;
-  if (is_global(r.sig)) {
+  if (is_global(r.sig) && r.stages.empty()) {
     const auto& sd = a.stress;
     const bool value = r.sig == signature::stress_dependence ? sd.pass : sd.creep_strain_increasing;
     out.met = sd.evaluated && (value != r.negated);
@@ -153,9 +150,17 @@ requirement_result check(const requirement& r, const analysis_result& a) {
         break;
     }
   }
+  out.stages.assign(want.begin(), want.end());
+  if (is_global(r.sig)) {
+    if (!a.stress.evaluated) return out;  // no stress column: not met
+    out.fit = stress_dependence(a.stages, a.options, out.stages);
+    const bool value =
+        r.sig == signature::stress_dependence ? out.fit->pass : out.fit->creep_strain_increasing;
+    out.met = !out.stages.empty() && out.missing_stages.empty() && (value != r.negated);
+    return out;
+  }
   for (const auto& s : a.stages) {
     if (!want.count(s.id)) continue;
-    out.stages.push_back(s.id);
     bool known = false;
     const bool p = present(r.sig, s, known);
     if (!known) {

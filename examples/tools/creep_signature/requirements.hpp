@@ -1,13 +1,15 @@
 // creep_signature/requirements.hpp: the --require specs the CLI checks against an analysis.
 // Grammar: SIGNATURE[:STAGES], SIGNATURE = [no-]primary | secondary | tertiary | failure |
 // crack-burst | damage-correlation (per stage; STAGES required) or [no-]stress-dependence |
-// creep-strain-increasing (global; no STAGES). STAGES = comma list of N, N-M, first, last, all
-// (stage ids of the stage column). Example: primary:0-3 tertiary:4 failure:last
-// no-failure:0-3.
+// creep-strain-increasing (across stages; without STAGES over every stage, with STAGES over
+// those: physics.md 7.2 asks the fit "over >= 3 stages"). STAGES = comma list of N, N-M,
+// first, last, all (stage ids of the stage column). Example: primary:0-3 tertiary:4
+// failure:last no-failure:0-3 stress-dependence:1-3.
 #pragma once
 
 #include "creep_signature/analysis.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,8 @@ struct requirement_result {
   std::vector<long> failed_stages;      ///< analysed, but the requirement does not hold
   std::vector<long> missing_stages;     ///< requested ids with no row in the history
   std::vector<long> unanalysed_stages;  ///< too few rows to tell: counts as not met
+  /// A signature across stages restricted to STAGES: its fit over those stages.
+  std::optional<stress_dependence_result> fit;
 };
 
 requirement_result check(const requirement& r, const analysis_result& a);

@@ -1,0 +1,26 @@
+// cli_columns.hpp: the history-column options shared by the tools' command lines
+// (rptdem_creep_signature, rptdem_history_mean), so that both name the columns alike.
+#pragma once
+
+#include "creep_signature/history.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace rptdem::tools {
+
+/// --time and --strain (required), --stage (default "stage"), --failure-column, --cracks,
+/// --stress, --stress-target.
+inline void add_column_options(CLI::App& app, column_names& cols) {
+  cols.stage = "stage";
+  app.add_option("--time", cols.time, "time column (any unit; rates are per that unit)")
+      ->required();
+  app.add_option("--strain", cols.strain, "strain column (dimensionless)")->required();
+  app.add_option("--stage", cols.stage, "stage column (integer ids)")->capture_default_str();
+  app.add_option("--failure-column", cols.failure_flag,
+                 "failure flag column (non-zero = failed)");
+  app.add_option("--cracks", cols.cracks, "cumulative crack count column");
+  app.add_option("--stress", cols.stress, "stress column (stage stress)");
+  app.add_option("--stress-target", cols.stress_target, "servo target column of the stress");
+}
+
+}  // namespace rptdem::tools

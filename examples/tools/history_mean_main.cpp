@@ -1,0 +1,62 @@
+// rptdem_history_mean: the stage-wise mean of several realisations' history CSVs, written as
+// a history the creep-signature checker reads (creep_signature/ensemble.hpp,
+// docs/creep_signature.md "Ensemble mean"). Exit codes: 0 written, 2 bad usage or input.
+#include "cli_columns.hpp"
+#include "creep_signature/ensemble.hpp"
+#include "creep_signature/history.hpp"
+
+#include <rptdem/core/parameter_error.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <iostream>
+
+int main(int argc, char** argv) {
+  using namespace rptdem::tools;
+  CLI::App app{"Stage-wise mean of several history CSVs of the same protocol (realisations), "
+               "each stage aligned where its load comes on; output is a history CSV."};
+  std::vector<std::string> files;
+  column_names cols;
+  ensemble_options opt;
+  std::string output;
+  app.add_option("histories", files, "history CSVs (two or more)")->required();
+  add_column_options(app, cols);
+  app.add_option("--hold-tolerance", opt.hold_tolerance,
+                 "align each run's stage at its first row with |stress - target| <= this x "
+                 "|target| (needs --stress and --stress-target; 0: at the stage's first row)")
+      ->capture_default_str();
+  app.add_option("--points", opt.uniform_points, "grid points per stage, evenly spaced in time")
+      ->capture_default_str();
+  app.add_option("--log-points", opt.geometric_points,
+                 "further grid points per stage, evenly spaced in log time")
+      ->capture_default_str();
+  app.add_option("--output,-o", output, "output CSV (default: stdout)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    std::vector<history> runs;
+    for (const auto& f : files) runs.push_back(make_history(read_csv_file(f), cols));
+    const ensemble_result m = ensemble_mean(runs, opt);
+    if (m.stages.empty()) throw input_error("no stage is common to all histories and unfailed");
+    for (const auto& n : m.notes) std::cerr << "rptdem_history_mean: " << n << "\n";
+    if (output.empty()) {
+      write_ensemble_csv(std::cout, m, cols, files);
+    } else {
+      std::ofstream f(output);
+      if (!f) throw input_error("cannot write '" + output + "'");
+      write_ensemble_csv(f, m, cols, files);
+    }
+    return 0;
+  } catch (const input_error& e) {
+    std::cerr << "rptdem_history_mean: " << e.what() << "\n";
+    return 2;
+  } catch (const rptdem::parameter_error& e) {
+    std::cerr << "rptdem_history_mean: " << e.what() << "\n";
+    return 2;
+  }
+}
