@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the main example end to end: the paper's first case, the uniaxial compression
-# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; 13 to 18
+# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; 7 to 13
 # minutes on two cores), then checks its creep signatures. Results in out/ucmct/
 # (override with RPTDEM_OUT). Installs what is missing, builds, runs.
 set -euo pipefail
@@ -16,12 +16,15 @@ cmake --build "$build" -j "$jobs" --target rptdem_ucmct rptdem_creep_signature
 # The verdict of physics.md 7.2 on every signature the UCMCT asks for (JSON; docs/ucmct.md
 # lists which are met); informative here, so it never fails the run. Each stage's creep is
 # counted from the first row whose platen stress is within 0.5 % of the stage stress, as in
-# summary.json (creep.load_on_tol).
+# summary.json (creep.load_on_tol). The stress trends are asked over every stage and over
+# stages 1-3 alone, whose load steps are equal (0.1 sigma_peak; stage 0's is 0.5 from the
+# genesis stress) and which all hold (docs/ucmct.md, "Why the hold signatures are not met").
 "$build/examples/tools/rptdem_creep_signature" "$out/history.csv" --time t_lab_h \
   --strain axial_strain --stress axial_stress_Pa --stress-target stress_target_Pa \
   --hold-tolerance 0.005 --cracks cracks_total --failure-column failed \
   --require primary:0-3 --require no-failure:0-3 --require no-tertiary:0-3 \
   --require secondary:0-4 --require tertiary:4 --require failure:4 --require crack-burst:4 \
   --require damage-correlation:0-4 --require creep-strain-increasing \
-  --require stress-dependence --quiet -o "$out/signatures.json" > /dev/null || true
+  --require stress-dependence --require creep-strain-increasing:1-3 \
+  --require stress-dependence:1-3 --quiet -o "$out/signatures.json" > /dev/null || true
 echo "run_example: results in $out (history.csv, summary.json, plots/, vtk/, signatures.json)"

@@ -7,27 +7,43 @@
 # Writes OUT/seed_ensemble.csv, one row per seed and stage:
 #   seed,sigma_peak_Pa,E_Pa,nu,stage,stress_ratio,creep_strain,min_strain_rate_per_h,
 #   duration_lab_h,failed
-# and prints the mean and sample standard deviation of sigma_peak and E.
+# prints the mean and sample standard deviation of sigma_peak and E, and checks the creep
+# signatures of each seed (OUT/seed_k/signatures.json) and of the seeds' stage-wise mean
+# (OUT/mean_history.csv, OUT/mean_signatures.json; the stages that held in every seed,
+# each aligned where its load comes on: rptdem_history_mean, docs/creep_signature.md).
+# A seed whose OUT/seed_k/summary.json exists is not run again, so an interrupted ensemble
+# resumes, and seeds run by hand in parallel (same options, --out OUT/seed_k) are reused.
 #   scripts/seed_ensemble.sh BUILD_DIR OUT_DIR N [--preset quick] [extra --set args...]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="$1"; out="$2"; n="$3"; shift 3
 exe="$build/examples/ucmct/rptdem_ucmct"
+tools="$build/examples/tools"
 mkdir -p "$out"
 csv="$out/seed_ensemble.csv"
 echo "seed,sigma_peak_Pa,E_Pa,nu,stage,stress_ratio,creep_strain,min_strain_rate_per_h,duration_lab_h,failed" > "$csv"
 # num FILE KEY: a number from summary.json (one line per key, the keys used here unique there).
 num() { sed -n "s/^ *\"$2\": \([-0-9.eE+]*\),\{0,1\}$/\1/p" "$1"; }
+# The history columns, as scripts/run_example.sh names them; creep counted from the load on.
+cols=(--time t_lab_h --strain axial_strain --stress axial_stress_Pa
+      --stress-target stress_target_Pa --cracks cracks_total --failure-column failed)
+histories=()
 for k in $(seq 1 "$n"); do
   d="$out/seed_$k"
-  "$exe" --config "$here/ucmct.toml" --quiet --out "$d" \
-    --set sample.seed="$k" --set hybrid.seed="$k" "$@"
+  if [ ! -f "$d/summary.json" ]; then
+    "$exe" --config "$here/ucmct.toml" --quiet --out "$d" \
+      --set sample.seed="$k" --set hybrid.seed="$k" "$@"
+  fi
+  histories+=("$d/history.csv")
   # The short-term numbers, then the stage rows from stages.csv (stage,stress_ratio,
   # stress_Pa,duration_lab_h,inst,creep,min_rate,cracks,failed).
   j="$d/summary.json"
   st="$(num "$j" sigma_peak_Pa),$(num "$j" young_modulus_Pa),$(num "$j" poisson_ratio)"
   awk -F, -v k="$k" -v st="$st" 'NR > 1 { print k "," st "," $1 "," $2 "," $6 "," $7 "," $4 "," $9 }' \
     "$d/stages.csv" >> "$csv"
+  # Every stage's signatures, as JSON (no requirement: nothing here decides a verdict).
+  "$tools/rptdem_creep_signature" "$d/history.csv" "${cols[@]}" --hold-tolerance 0.005 \
+    --quiet -o "$d/signatures.json" > /dev/null
 done
 # Mean and sample standard deviation over the seeds (one row per seed: its first stage).
 awk -F, 'NR > 1 && $5 == 0 { n++; p += $2; pp += $2 * $2; e += $3; ee += $3 * $3
@@ -37,3 +53,12 @@ awk -F, 'NR > 1 && $5 == 0 { n++; p += $2; pp += $2 * $2; e += $3; ee += $3 * $3
     printf "sigma_peak: mean %.4g MPa, sd %.3g MPa, min %.4g, max %.4g (%d seeds)\n", p / n * 1e-6, sp * 1e-6, lo * 1e-6, hi * 1e-6, n
     printf "E: mean %.4g GPa, sd %.3g GPa\n", e / n * 1e-9, se * 1e-9 }' "$csv"
 cat "$csv"
+# Informative, like scripts/run_example.sh: a signature not met does not fail the script.
+if [ "$n" -ge 2 ]; then
+  "$tools/rptdem_history_mean" "${histories[@]}" "${cols[@]}" --hold-tolerance 0.005 \
+    -o "$out/mean_history.csv"
+  "$tools/rptdem_creep_signature" "$out/mean_history.csv" "${cols[@]}" --hold-tolerance 0.005 \
+    --require primary:all --require secondary:all --require no-tertiary:all \
+    --require damage-correlation:all --require creep-strain-increasing \
+    --require stress-dependence -o "$out/mean_signatures.json" > /dev/null || true
+fi
