@@ -19,6 +19,9 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 build="$1"; out="$2"; n="$3"; shift 3
 exe="$build/examples/ucmct/rptdem_ucmct"
 tools="$build/examples/tools"
+for x in "$exe" "$tools/rptdem_creep_signature" "$tools/rptdem_history_mean"; do
+  [ -x "$x" ] || { echo "seed_ensemble: $x not found; build it first: cmake --build $build --target rptdem_ucmct rptdem_creep_signature rptdem_history_mean" >&2; exit 2; }
+done
 mkdir -p "$out"
 csv="$out/seed_ensemble.csv"
 echo "seed,sigma_peak_Pa,E_Pa,nu,stage,stress_ratio,creep_strain,min_strain_rate_per_h,duration_lab_h,failed" > "$csv"
