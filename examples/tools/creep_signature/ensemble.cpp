@@ -2,6 +2,7 @@
 #include "creep_signature/ensemble.hpp"
 
 #include "creep_signature/analysis.hpp"
+#include "creep_signature/smoothing.hpp"
 
 #include <rptdem/core/parameter_error.hpp>
 
@@ -20,15 +21,6 @@ std::string fmt(double v) {
   os.precision(6);
   os << v;
   return os.str();
-}
-
-// Linear interpolation of (t, y) at x, t sorted and x within [t.front(), t.back()].
-double at(const std::vector<double>& t, const std::vector<double>& y, double x) {
-  if (x <= t.front()) return y.front();
-  if (x >= t.back()) return y.back();
-  const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin());
-  const double a = t[k - 1], b = t[k];
-  return y[k - 1] + (y[k] - y[k - 1]) * (x - a) / (b - a);
 }
 
 bool all_finite(const std::vector<double>& v) {
@@ -147,7 +139,7 @@ ensemble_result ensemble_mean(const std::vector<history>& runs, const ensemble_o
         const stage_rows& s = by_run[i].at(id);
         const std::vector<double>& col = s.*column;
         for (std::size_t j = 0; j < m.tau.size(); ++j)
-          y[j] += at(s.time, col, m.start_times[i] + m.tau[j]) / n;
+          y[j] += interpolate_linear(s.time, col, m.start_times[i] + m.tau[j]) / n;
       }
       return y;
     };

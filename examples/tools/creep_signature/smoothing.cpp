@@ -25,15 +25,16 @@ smoothed_history::smoothed_history(const std::vector<double>& t, const std::vect
   }
 }
 
-double smoothed_history::interpolate(double tau) const {
-  if (tau <= tau_.front()) return y_.front();
-  if (tau >= tau_.back()) return y_.back();
-  // First sample strictly after tau; the segment [k-1, k] has positive width.
-  const auto k = static_cast<std::size_t>(
-      std::upper_bound(tau_.begin(), tau_.end(), tau) - tau_.begin());
-  const double a = tau_[k - 1], b = tau_[k];
-  return y_[k - 1] + (y_[k] - y_[k - 1]) * (tau - a) / (b - a);
+double interpolate_linear(const std::vector<double>& t, const std::vector<double>& y, double x) {
+  if (x <= t.front()) return y.front();
+  if (x >= t.back()) return y.back();
+  // First sample strictly after x; the segment [k-1, k] has positive width.
+  const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin());
+  const double a = t[k - 1], b = t[k];
+  return y[k - 1] + (y[k] - y[k - 1]) * (x - a) / (b - a);
 }
+
+double smoothed_history::interpolate(double tau) const { return interpolate_linear(tau_, y_, tau); }
 
 double smoothed_history::value_rel(double tau) const {
   const double span = tau_.back();

@@ -14,6 +14,10 @@
 
 namespace rptdem::tools {
 
+/// The piecewise-linear interpolant of the samples (t, y) at x, clamped to the end values;
+/// `t` non-decreasing and not empty, `y` the same size.
+double interpolate_linear(const std::vector<double>& t, const std::vector<double>& y, double x);
+
 class smoothed_history {
  public:
   /// `t` non-decreasing with t.back() > t.front(), `y` the same size, finite;
