@@ -13,34 +13,88 @@
 # each aligned where its load comes on: rptdem_history_mean, docs/creep_signature.md).
 # A seed whose OUT/seed_k/summary.json exists is not run again, so an interrupted ensemble
 # resumes, and seeds run by hand in parallel (same options, --out OUT/seed_k) are reused.
-#   scripts/seed_ensemble.sh BUILD_DIR OUT_DIR N [--preset quick] [extra --set args...]
+#   scripts/seed_ensemble.sh BUILD_DIR OUT_DIR N [--jobs J] [--peaks-from DIR]
+#                            [--preset quick] [extra --set args...]
+# --jobs J: J seeds at a time, each on one thread (results do not depend on the thread
+#   count, docs/engine.md); default 1, on the program's default threads.
+# --peaks-from DIR: creep stages only, each seed k at the sigma_peak and peak strain of
+#   DIR/seed_k/summary.json (an ensemble of the same sample and LM fraction), which also
+#   gives its E and nu. For settings that leave the short-term test unchanged (time map,
+#   kappa bounds), at the cost of the creep stages alone.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
+[ $# -ge 3 ] || { sed -n '16,17p' "$0" >&2; exit 2; }
 build="$1"; out="$2"; n="$3"; shift 3
+jobs=1; peaks=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --jobs) jobs="${2:-}"; shift 2 || { echo "seed_ensemble: --jobs needs a value" >&2; exit 2; } ;;
+    --peaks-from) peaks="${2:-}"; shift 2 || { echo "seed_ensemble: --peaks-from needs a value" >&2; exit 2; } ;;
+    *) break ;;
+  esac
+done
+[[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "seed_ensemble: N = '$n' is not a positive integer (seeds)" >&2; exit 2; }
+[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "seed_ensemble: --jobs '$jobs' is not a positive integer (runs at a time)" >&2; exit 2; }
 exe="$build/examples/ucmct/rptdem_ucmct"
 tools="$build/examples/tools"
 for x in "$exe" "$tools/rptdem_creep_signature" "$tools/rptdem_history_mean"; do
   [ -x "$x" ] || { echo "seed_ensemble: $x not found; build it first: cmake --build $build --target rptdem_ucmct rptdem_creep_signature rptdem_history_mean" >&2; exit 2; }
 done
-mkdir -p "$out"
-csv="$out/seed_ensemble.csv"
-echo "seed,sigma_peak_Pa,E_Pa,nu,stage,stress_ratio,creep_strain,min_strain_rate_per_h,duration_lab_h,failed" > "$csv"
 # num FILE KEY: a number from summary.json (one line per key, the keys used here unique there).
 num() { sed -n "s/^ *\"$2\": \([-0-9.eE+]*\),\{0,1\}$/\1/p" "$1"; }
 # The history columns, as scripts/run_example.sh names them; creep counted from the load on.
 cols=(--time t_lab_h --strain axial_strain --stress axial_stress_Pa
       --stress-target stress_target_Pa --cracks cracks_total --failure-column failed)
+# --peaks-from: every seed's short-term result must be there before anything runs.
+if [ -n "$peaks" ]; then
+  for k in $(seq 1 "$n"); do
+    j="$peaks/seed_$k/summary.json"
+    [ -f "$j" ] || { echo "seed_ensemble: --peaks-from: $j not found" >&2; exit 2; }
+    p="$(num "$j" sigma_peak_Pa)"
+    awk -v p="$p" 'BEGIN { exit !(p > 0) }' ||
+      { echo "seed_ensemble: --peaks-from: sigma_peak_Pa = '$p' Pa in $j is not positive" >&2; exit 2; }
+  done
+fi
+mkdir -p "$out"
+csv="$out/seed_ensemble.csv"
+echo "seed,sigma_peak_Pa,E_Pa,nu,stage,stress_ratio,creep_strain,min_strain_rate_per_h,duration_lab_h,failed" > "$csv"
+# The seeds to run: those without a summary.json.
+threads=()
+if [ "$jobs" -gt 1 ]; then
+  case " $* " in *" --threads "*) ;; *) threads=(--threads 1) ;; esac
+fi
+run_seed() {  # run_seed K
+  local k="$1" extra=()
+  shift
+  if [ -n "$peaks" ]; then
+    local j="$peaks/seed_$k/summary.json"
+    extra=(--set short.run=false --set creep.peak_override="$(num "$j" sigma_peak_Pa)"
+           --set creep.peak_strain_override="$(num "$j" strain_at_peak)")
+  fi
+  "$exe" --config "$here/ucmct.toml" --quiet --out "$out/seed_$k" "${threads[@]}" \
+    --set sample.seed="$k" --set hybrid.seed="$k" "${extra[@]}" "$@"
+}
+running=0
+for k in $(seq 1 "$n"); do
+  [ -f "$out/seed_$k/summary.json" ] && continue
+  if [ "$jobs" -eq 1 ]; then
+    run_seed "$k" "$@"
+  else
+    run_seed "$k" "$@" &
+    running=$((running + 1))
+    if [ "$running" -ge "$jobs" ]; then wait -n; running=$((running - 1)); fi
+  fi
+done
+while [ "$running" -gt 0 ]; do wait -n; running=$((running - 1)); done
 histories=()
 for k in $(seq 1 "$n"); do
   d="$out/seed_$k"
-  if [ ! -f "$d/summary.json" ]; then
-    "$exe" --config "$here/ucmct.toml" --quiet --out "$d" \
-      --set sample.seed="$k" --set hybrid.seed="$k" "$@"
-  fi
+  [ -f "$d/summary.json" ] || { echo "seed_ensemble: seed $k left no $d/summary.json" >&2; exit 1; }
   histories+=("$d/history.csv")
   # The short-term numbers, then the stage rows from stages.csv (stage,stress_ratio,
   # stress_Pa,duration_lab_h,inst,creep,min_rate,cracks,failed).
   j="$d/summary.json"
+  [ -n "$peaks" ] && j="$peaks/seed_$k/summary.json"
   st="$(num "$j" sigma_peak_Pa),$(num "$j" young_modulus_Pa),$(num "$j" poisson_ratio)"
   awk -F, -v k="$k" -v st="$st" 'NR > 1 { print k "," st "," $1 "," $2 "," $6 "," $7 "," $4 "," $9 }' \
     "$d/stages.csv" >> "$csv"
