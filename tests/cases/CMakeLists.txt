@@ -26,3 +26,13 @@ if(TARGET rptdem_ucmct AND TARGET rptdem_creep_signature)
     set_tests_properties(ucmct_quick ucmct_restart PROPERTIES LABELS case TIMEOUT 300)
   endif()
 endif()
+
+# scripts/seed_ensemble.sh: its argument errors, and a creep-only rerun (--peaks-from) that
+# reproduces the full run (one reduced quick seed; about 1 min on 2 cores).
+if(TARGET rptdem_ucmct AND TARGET rptdem_creep_signature AND TARGET rptdem_history_mean)
+  add_test(NAME ucmct_seed_ensemble
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/seed_ensemble_script.sh
+                   ${PROJECT_SOURCE_DIR}/examples/ucmct/scripts/seed_ensemble.sh
+                   ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/seed_ensemble)
+  set_tests_properties(ucmct_seed_ensemble PROPERTIES LABELS case TIMEOUT 600)
+endif()
