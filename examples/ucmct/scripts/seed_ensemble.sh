@@ -23,7 +23,7 @@
 #   kappa bounds), at the cost of the creep stages alone.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
-[ $# -ge 3 ] || { sed -n '16,17p' "$0" >&2; exit 2; }
+[ $# -ge 3 ] || { echo "usage: seed_ensemble.sh BUILD_DIR OUT_DIR N [--jobs J] [--peaks-from DIR] [rptdem_ucmct options...]" >&2; exit 2; }
 build="$1"; out="$2"; n="$3"; shift 3
 jobs=1; peaks=""
 while [ $# -gt 0 ]; do
