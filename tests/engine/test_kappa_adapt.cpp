@@ -37,6 +37,29 @@ TEST_CASE("kappa_adapt: halve above 1, double below `low`, keep between, clamp t
   CHECK_NOTHROW(a.validate());
 }
 
+TEST_CASE("kappa_adapt: the lag cap keeps kappa relax_time within lag_fraction of the hold time") {
+  engine::kappa_adapt<hyb2> a;
+  a.kappa_max = 1e8;
+  a.kappa_min = 100.0;
+  // Off by default: the rule alone, whatever the time.
+  CHECK_FALSE(a.lag_capped());
+  CHECK(std::isinf(a.lag_cap(1.0)));
+  CHECK(a.next(1e3, 0.1, 1e-9) == a.next(1e3, 0.1));
+  a.lag_fraction = 0.5;
+  a.relax_time = 1e-4;  // [s]
+  CHECK_NOTHROW(a.validate());
+  // 2 s of RPT time into the hold: kappa 1e4 makes the 1e-4 s relaxation last 1 s of RPT time.
+  CHECK(a.lag_cap(2.0) == doctest::Approx(1e4).epsilon(1e-15));
+  CHECK(a.next(8e3, 0.1, 2.0) == doctest::Approx(1e4).epsilon(1e-15));  // the rule's 1.6e4, capped
+  CHECK(a.next(4e3, 0.1, 2.0) == 8e3);     // the rule's doubling fits under the cap
+  CHECK(a.next(4e3, 0.5, 2.0) == 4e3);     // kept
+  CHECK(a.next(3e4, 1.5, 2.0) == doctest::Approx(1e4).epsilon(1e-15));  // halved, still capped
+  CHECK(a.next(1e3, 1.5, 2.0) == 500.0);   // halved below the cap: the rule decides
+  CHECK(a.next(1e3, 0.1, 0.0) == 100.0);   // at the hold start the cap is 0: kappa_min
+  // The cap grows linearly with the hold: kappa follows it by small steps, not by factors of 2.
+  CHECK(a.next(1e4, 0.1, 2.02) == doctest::Approx(1.01e4).epsilon(1e-15));
+}
+
 TEST_CASE("kappa_adapt: bad settings name the setting") {
   auto fails_on = [](auto change, const char* name) {
     engine::kappa_adapt<hyb2> a;
@@ -55,6 +78,9 @@ TEST_CASE("kappa_adapt: bad settings name the setting") {
   CHECK(fails_on([](auto& a) { a.low = 1.5; }, "kappa_adapt.low"));
   CHECK(fails_on([](auto& a) { a.every = 0; }, "kappa_adapt.every"));
   CHECK(fails_on([](auto& a) { a.sample_every = 1000; }, "kappa_adapt.sample_every"));
+  CHECK(fails_on([](auto& a) { a.lag_fraction = -0.1; }, "kappa_adapt.lag_fraction"));
+  CHECK(fails_on([](auto& a) { a.lag_fraction = 0.5; }, "kappa_adapt.relax_time"));
+  CHECK(fails_on([](auto& a) { a.lag_fraction = 0.5; a.relax_time = -1.0; }, "kappa_adapt.relax_time"));
 }
 
 namespace {
@@ -143,6 +169,57 @@ TEST_CASE("an adaptive hold follows its rule, and t_RPT advances by exactly kapp
   CHECK(h.s.t_rpt - t0 >= lab_s);
   CHECK(h.s.t_rpt - t0 - last_kappa * last_h < lab_s);
   MESSAGE("kappa raised again after a fall: " << std::string(went_up ? "yes" : "no"));
+}
+
+TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of the hold") {
+  auto h = compressed();
+  REQUIRE(h.target > 0.0);
+  h.s.settings.lab_map = 1.0;
+  auto pr = hold(h, 4e7 * h.s.dt);
+  auto& a = pr.stages[0].adapt;
+  a.kappa_min = 1e3;
+  a.lag_fraction = 0.5;
+  a.relax_time = 2000.0 * h.s.dt;  // the cap passes kappa_min after 4e6 dt of RPT time
+  const double t0 = h.s.t_rpt;
+  double sum = 0.0, worst = 0.0, growth_error = 0.0;
+  std::uint64_t n = 0, k = 0, rule_breaks = 0, capped = 0, capped_pairs = 0;
+  bool prev_capped = false;
+  while (!pr.done()) {
+    if (k % a.sample_every == 0) {
+      sum += h.s.unbalanced_ratio() / 1e-3;
+      ++n;
+    }
+    const double before = h.s.settings.kappa, dt = h.s.dt;
+    pr.advance(h.s);
+    ++k;
+    const double since = h.s.t_rpt - t0, kappa = h.s.settings.kappa;
+    if (k % a.every == 0) {
+      const double mean = sum / static_cast<double>(n);
+      if (kappa != a.next(before, mean, since)) ++rule_breaks;
+      const bool is_capped = a.next(before, mean) > kappa && kappa > a.kappa_min;
+      if (is_capped) ++capped;
+      // Two capped decisions in a row: kappa is the cap, which is proportional to the hold
+      // time, and that grew by every steps of kappa dt, so the ratio is exactly
+      // 1 + every lag_fraction dt / relax_time (1.05 here), not the rule's factor of 2.
+      if (is_capped && prev_capped) {
+        ++capped_pairs;
+        const double expect = 1.0 + static_cast<double>(a.every) * a.lag_fraction * dt / a.relax_time;
+        growth_error = std::max(growth_error, std::fabs(kappa / before / expect - 1.0));
+      }
+      prev_capped = is_capped;
+      sum = 0.0;
+      n = 0;
+    }
+    // The invariant, from the physics of the cap: kappa relax_time <= lag_fraction t_since.
+    if (kappa > a.kappa_min) worst = std::max(worst, kappa * a.relax_time / (a.lag_fraction * since));
+  }
+  MESSAGE("steps " << k << ", capped decisions " << capped << " (" << capped_pairs
+                   << " in a row), final kappa " << h.s.settings.kappa);
+  CHECK(rule_breaks == 0);
+  CHECK(capped > 5);  // the cap binds on this sample
+  CHECK(capped_pairs > 0);
+  CHECK(worst <= 1.0 + 1e-12);
+  CHECK(growth_error < 1e-9);
 }
 
 #if defined(RPTDEM_ENGINE_HAVE_IO)

@@ -7,12 +7,20 @@
 // kappa while a quasi-static utilisation (default R_u / 1e-3) exceeds 1 and raises it again
 // when the utilisation falls below `low`, within [kappa_min, kappa_max]. Lab time stays exact:
 // t_RPT accumulates kappa dt step by step, whatever kappa is.
+// R_u alone does not make a hold quasi-static: slow creep leaves R_u tiny while the assembly
+// still needs a few wave transits (relax_time of mechanical time) to follow it, which at kappa
+// is kappa relax_time of RPT time. 1.6.5 asks that relaxation << creep time; the creep time
+// of a hold is the time since it began (log-time creep), so the optional lag cap keeps
+// kappa relax_time <= lag_fraction (t_RPT - t_start). The cap grows with the hold, so
+// kappa follows it smoothly instead of in factor-of-2 jumps, each of which would make the
+// lab-time strain rate jump too.
 #pragma once
 
 #include "rptdem/core/parameter_error.hpp"
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 
 namespace rptdem::engine {
 
@@ -24,6 +32,8 @@ struct kappa_adapt {
   double low = 0.25;               ///< raise kappa when the mean utilisation is below this [-]
   std::uint64_t every = 500;       ///< steps per decision (longer than a wave transit) [-]
   std::uint64_t sample_every = 10; ///< steps between utilisation samples [-]
+  double lag_fraction = 0.0;       ///< > 0 enables the lag cap: relaxation / hold time [-]
+  double relax_time = 0.0;         ///< mechanical time the assembly needs to follow a change [s]
   /// Quasi-static utilisation, > 1 means too fast. Empty: R_u / 1e-3 (physics.md 5.6).
   std::function<double(const Sim&)> utilisation;
 
@@ -39,6 +49,27 @@ struct kappa_adapt {
     if (sample_every == 0 || sample_every > every)
       throw parameter_error("kappa_adapt.sample_every", static_cast<double>(sample_every), "steps",
                             "must lie in [1, every]");
+    check::non_negative("kappa_adapt.lag_fraction", lag_fraction, "-");
+    if (lag_fraction > 0.0) check::positive("kappa_adapt.relax_time", relax_time, "s");
+  }
+
+  bool lag_capped() const { return lag_fraction > 0.0; }
+
+  /// The largest kappa whose relaxation time in RPT time, kappa relax_time, is within
+  /// lag_fraction of the RPT time since the hold began; +inf without the cap.
+  double lag_cap(double t_rpt_since_start) const {
+    if (!lag_capped()) return std::numeric_limits<double>::infinity();
+    return lag_fraction * t_rpt_since_start / relax_time;
+  }
+
+  /// The kappa a stage starts at: the lag cap is 0 at the start, so kappa_min; else clamped.
+  double start(double kappa) const { return lag_capped() ? kappa_min : clamp(kappa); }
+
+  /// next() limited by the lag cap, never below kappa_min.
+  double next(double kappa, double mean_utilisation, double t_rpt_since_start) const {
+    const double k = next(kappa, mean_utilisation);
+    const double cap = lag_cap(t_rpt_since_start);
+    return k > cap ? clamp(cap) : k;
   }
 
   double measure(const Sim& s) const {

@@ -132,7 +132,7 @@ class protocol {
     adapt_changes = 0;
     if (st.adapt.enabled()) {
       st.adapt.validate();
-      kappa_now = st.adapt.clamp(s.settings.kappa);
+      kappa_now = st.adapt.start(s.settings.kappa);
     }
     started = true;
   }
@@ -154,7 +154,8 @@ class protocol {
 
   void adapt_after(Sim& s, const stage<Sim>& st) {
     if (stage_step % st.adapt.every != 0 || adapt_n == 0) return;
-    const double k = st.adapt.next(kappa_now, adapt_sum / static_cast<double>(adapt_n));
+    const double k = st.adapt.next(kappa_now, adapt_sum / static_cast<double>(adapt_n),
+                                   s.t_rpt - stage_t0);
     adapt_sum = 0.0;
     adapt_n = 0;
     if (k == kappa_now) return;
