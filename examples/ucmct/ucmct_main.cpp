@@ -427,6 +427,16 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   adapt.kappa_max = kappa_hold;
   adapt.kappa_min = std::min(kappa_hold, cfg.get<double>("creep.kappa_min"));
   adapt.every = static_cast<std::uint64_t>(cfg.get<std::int64_t>("creep.adapt_every"));
+  // The lag cap (engine/kappa_adapt.hpp): the assembly follows a change within a few P-wave
+  // transits of the specimen height, the wave speed from the contact modulus and the grain
+  // density (the time step's own scaling).
+  adapt.lag_fraction = cfg.get<double>("creep.lag_fraction");
+  {
+    const double rho = cfg.get<double>("sample.density") * cfg.get<double>("host.density_scale");
+    const double c_p = std::sqrt(cfg.get<double>("fj.emod") / rho);  // [m/s]
+    adapt.relax_time =
+        cfg.get<double>("creep.relax_transits") * cfg.get<double>("sample.height") / c_p;
+  }
   {
     const double ru_max = cfg.get<double>("creep.adapt_ru");
     adapt.utilisation = [&b, &target_now, ru_max, servo_tol](const sim_t& x) {

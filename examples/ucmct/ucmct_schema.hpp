@@ -56,6 +56,8 @@ inline rptdem::io::schema make_schema() {
   s.real("creep.kappa_min", 100.0, "-", "lower bound of the adaptive kappa of the holds (host.kappa is the upper; equal: no adaptation)", positive());
   s.real("creep.adapt_ru", 1e-3, "-", "quasi-static limit on R_u during holds (5.6 item 5): above it kappa is halved", positive());
   s.real("creep.adapt_servo_tol", 0.005, "-", "quasi-static limit on the platen stress error during holds (5.4: 0.5 %)", positive());
+  s.real("creep.lag_fraction", 0.5, "-", "> 0: cap the hold's kappa so the assembly's relaxation (creep.relax_transits wave transits) lasts at most this share of the time since the hold began (physics.md 1.6.5: relaxation << creep time); 0 = no cap", in_range(0.0, 10.0));
+  s.real("creep.relax_transits", 3.0, "-", "P-wave transits of the specimen height the assembly needs to follow a change (measured: docs/ucmct.md)", positive());
   s.integer("creep.adapt_every", 200, "-", "steps per adaptive-kappa decision", positive());
   s.real("creep.fail_rate_factor", 100.0, "-", "failure when the smoothed rate > factor x the stage minimum and rising (5.6 4(i)); 0 = off", non_negative());
   s.real("creep.fail_rate_min_strain", 1e-5, "-", "... and the strain increase over the rate window exceeds this (near-steady creep: the minimum rate is noise, 100 x noise is not a tertiary)", non_negative());

@@ -361,14 +361,13 @@ TEST_SUITE("ucmct_quick") {
     const auto v = read_json(verdict);
     const auto& s0 = v.at("stages").at(0);
     const auto& s1 = v.at("stages").at(1);
-    // Primary creep below the last stage: the rate decelerates, rate(0.05 T) > rate(0.5 T).
-    // The 7.2 ratio of 3 and "decreases monotonically" are reported, not required: with
-    // quasi-static holds most of the primary strain comes in the first 0.5 % of the stage
-    // (0.1 h of 24), and on ~1,900 grains bursts of bond breaks later show in the rate
-    // (measured ratio 1.75, docs/ucmct.md).
+    // Primary creep below the last stage: rate(0.05 T) / rate(0.5 T) >= 3 (physics.md 7.2;
+    // measured 15.5 with the lag cap of the holds, 1.75 without it, when kappa outran the
+    // assembly's relaxation; docs/ucmct.md). "Decreases monotonically" is reported, not
+    // required: on ~1,900 grains bursts of bond breaks show in the rate.
     MESSAGE("primary stage 0: " << s0.at("primary").dump());
     MESSAGE("tertiary stage 1: " << s1.at("tertiary").dump());
-    CHECK(s0.at("primary").at("ratio").get<double>() > 1.0);
+    CHECK(s0.at("primary").at("ratio").get<double>() >= 3.0);
     // Two implementations of one definition (creep from the first row within 0.5 % of the
     // stage stress, unsmoothed): the program's summary and the checker agree.
     for (std::size_t k = 0; k < 2; ++k) {

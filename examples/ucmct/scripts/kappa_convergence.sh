@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Time-map convergence (issue 5 item 8; physics.md 1.6.5, 1.6.8): the same stages run with
-# the adaptive kappa of the holds bounded by [KMIN, K] and by [KMIN / 4, K / 4], the ramps' kappa
-# and the controller's quasi-static limits (R_u, servo error; both about proportional to kappa)
-# divided by 4 too, so that every kappa of the run is 4x smaller: about 4x the steps, the same
-# lab time. The creep strain per stage must change by less than 10 % (quasi-static
-# equivalence). Prints a markdown table and writes OUT/kappa_convergence.csv.
+# the adaptive kappa of the holds bounded by [KMIN, K] and by [KMIN / 4, K / 4], the ramps'
+# kappa, the controller's quasi-static limits (R_u, servo error; both about proportional to
+# kappa) and its lag cap (creep.lag_fraction; the cap is proportional to it) divided by 4 too,
+# so that every kappa of the run is 4x smaller: about 4x the steps, the same lab time. The
+# creep strain per stage must change by less than 10 % (quasi-static equivalence). Prints a
+# markdown table and writes OUT/kappa_convergence.csv.
 #   scripts/kappa_convergence.sh BUILD_DIR OUT_DIR PEAK_PA PEAK_STRAIN K KMIN [RATIOS] [extra --set args...]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -18,8 +19,8 @@ kmin4=$(awk -v k="$kmin" 'BEGIN { printf "%.6g", k / 4 }')
 mkdir -p "$out"
 for kk in "$k" "$k4"; do
   scaled=()
-  if [ "$kk" != "$k" ]; then  # the ramps and the controller's limits too
-    for key in ramp_kappa adapt_ru adapt_servo_tol; do
+  if [ "$kk" != "$k" ]; then  # the ramps, the controller's limits and its lag cap too
+    for key in ramp_kappa adapt_ru adapt_servo_tol lag_fraction; do
       scaled+=(--set "creep.$key=$(awk -v x="$(val $key)" 'BEGIN { printf "%.6g", x / 4 }')")
     done
   fi
