@@ -80,7 +80,12 @@ TEST_CASE("kappa_adapt: bad settings name the setting") {
   CHECK(fails_on([](auto& a) { a.sample_every = 1000; }, "kappa_adapt.sample_every"));
   CHECK(fails_on([](auto& a) { a.lag_fraction = -0.1; }, "kappa_adapt.lag_fraction"));
   CHECK(fails_on([](auto& a) { a.lag_fraction = 0.5; }, "kappa_adapt.relax_time"));
-  CHECK(fails_on([](auto& a) { a.lag_fraction = 0.5; a.relax_time = -1.0; }, "kappa_adapt.relax_time"));
+  CHECK(fails_on(
+      [](auto& a) {
+        a.lag_fraction = 0.5;
+        a.relax_time = -1.0;
+      },
+      "kappa_adapt.relax_time"));
 }
 
 namespace {
@@ -203,7 +208,8 @@ TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of t
       // 1 + every lag_fraction dt / relax_time (1.05 here), not the rule's factor of 2.
       if (is_capped && prev_capped) {
         ++capped_pairs;
-        const double expect = 1.0 + static_cast<double>(a.every) * a.lag_fraction * dt / a.relax_time;
+        const double expect =
+            1.0 + static_cast<double>(a.every) * a.lag_fraction * dt / a.relax_time;
         growth_error = std::max(growth_error, std::fabs(kappa / before / expect - 1.0));
       }
       prev_capped = is_capped;
@@ -211,7 +217,8 @@ TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of t
       n = 0;
     }
     // The invariant, from the physics of the cap: kappa relax_time <= lag_fraction t_since.
-    if (kappa > a.kappa_min) worst = std::max(worst, kappa * a.relax_time / (a.lag_fraction * since));
+    if (kappa > a.kappa_min)
+      worst = std::max(worst, kappa * a.relax_time / (a.lag_fraction * since));
   }
   MESSAGE("steps " << k << ", capped decisions " << capped << " (" << capped_pairs
                    << " in a row), final kappa " << h.s.settings.kappa);
