@@ -63,7 +63,7 @@ threads=()
 if [ "$jobs" -gt 1 ]; then
   case " $* " in *" --threads "*) ;; *) threads=(--threads 1) ;; esac
 fi
-run_seed() {  # run_seed K
+seed_cmd() {  # seed_cmd K ARGS...: seed K's command line, into the array cmd
   local k="$1" extra=()
   shift
   if [ -n "$peaks" ]; then
@@ -71,16 +71,23 @@ run_seed() {  # run_seed K
     extra=(--set short.run=false --set creep.peak_override="$(num "$j" sigma_peak_Pa)"
            --set creep.peak_strain_override="$(num "$j" strain_at_peak)")
   fi
-  "$exe" --config "$here/ucmct.toml" --quiet --out "$out/seed_$k" "${threads[@]}" \
-    --set sample.seed="$k" --set hybrid.seed="$k" "${extra[@]}" "$@"
+  cmd=("$exe" --config "$here/ucmct.toml" --quiet --out "$out/seed_$k" "${threads[@]}"
+       --set sample.seed="$k" --set hybrid.seed="$k" "${extra[@]}" "$@")
 }
+# Background seeds ignore SIGINT (no job control in a script): on an interrupt, or when a
+# failed seed ends the script (set -e), stop the others instead of leaving them running.
+# The jobs are the program itself, not a subshell around it, so the kill reaches it.
+# (A no-op on a normal exit, where every seed has been waited for; the exit code is kept.)
+stop_seeds() { local p; p="$(jobs -p)"; [ -z "$p" ] || kill $p 2> /dev/null || true; }
+trap stop_seeds EXIT
 running=0
 for k in $(seq 1 "$n"); do
   [ -f "$out/seed_$k/summary.json" ] && continue
+  seed_cmd "$k" "$@"
   if [ "$jobs" -eq 1 ]; then
-    run_seed "$k" "$@"
+    "${cmd[@]}"
   else
-    run_seed "$k" "$@" &
+    "${cmd[@]}" &
     running=$((running + 1))
     if [ "$running" -ge "$jobs" ]; then wait -n; running=$((running - 1)); fi
   fi
