@@ -128,6 +128,15 @@ class simulation {
   /// Bonds broken so far, both modes (the crack count of the outputs).
   std::uint64_t broken_bonds() const { return cracks_tension + cracks_shear; }
 
+  /// The RPT time scale kappa = dt_RPT / dt_DEM in force [-] (1.6.5).
+  double kappa() const { return settings.kappa; }
+  /// Sets kappa for the following steps (validated with the rest of the settings).
+  void set_kappa(double k) {
+    if (k == settings.kappa) return;
+    settings.kappa = k;
+    prepare();
+  }
+
   /// Validates settings and law params and pushes kappa into every law's RPT params.
   void prepare() {
     settings.validate();
