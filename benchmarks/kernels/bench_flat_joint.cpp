@@ -25,7 +25,7 @@ struct fj_fixture {
   std::vector<typename Law::state> next;
 
   fj_fixture() {
-    p.emod = 35e9;  // physics.md 6(a) slate starting set
+    p.emod = 35e9;  // theory §6(a) slate starting set
     p.kratio = 2.0;
     p.sigma_c = 25e6;
     p.coh = 60e6;

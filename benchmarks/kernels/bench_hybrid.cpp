@@ -1,6 +1,6 @@
 // Overhead of the hybrid dispatch (hybrid/hybrid.hpp) over direct law calls, on a realistic
 // array: 1e5 contacts with random kinematics, 10 % LM / 90 % other law mixed in contact order
-// by the pair-hash assignment (physics.md 4 default 10:90). Every variant evaluates the same
+// by the pair-hash assignment (theory §4 default 10:90). Every variant evaluates the same
 // contacts in the same order from the same (pre-aged) states and writes next states to an
 // output array, so the work per iteration is fixed. Counter: contacts per second.
 //   direct_mixed      hand-written `if (model == 0) law0 else law1` over per-law arrays

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Draws docs/figures/flat_joint_elements.svg: the element layout of a flat joint
-(physics.md 3.2) in 2D (N_r = 2 segments) and 3D (N_r = 2 rings x N_alpha = 4 sectors),
+(theory §3.2) in 2D (N_r = 2 segments) and 3D (N_r = 2 rings x N_alpha = 4 sectors),
 with the element numbering of include/rptdem/contact/flat_joint_geometry.hpp, and the
-pressure of a partially open unbonded 2D interface (physics.md 3.4).
+pressure of a partially open unbonded 2D interface (theory §3.4).
 
 Plain Python (no plotting library): run `python3 flat_joint_elements.py` in this folder.
 """
