@@ -1,7 +1,7 @@
 // Engine benchmarks (docs/engine.md): whole-step cost per particle and per active contact.
 //  * 2D bonded sample: ~10k discs on a jittered hexagonal lattice, every touching pair
 //    installed (hybrid LM + FJ, 10 % LM), slate RPT, PFC damping, walls fixed.
-//  * 3D packing: the LAMMPS benchmark packing (in.prep data file in RPTDEM_BENCH_DATA) with
+//  * 3D packing: the LAMMPS benchmark packing (lammps/prep.in data file in RPTDEM_BENCH_DATA) with
 //    LAMMPS' physics (kn 2e5, kt 2/7 kn, mu 0.5, ~3 % normal damping, dt 1e-4, periodic,
 //    no local damping), LM contacts without and with RPT; a lattice packing if no file.
 // Threads: the benchmark argument (1, 2). Counters: s_per_contact_step, s_per_particle_step.

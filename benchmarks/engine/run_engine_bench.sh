@@ -2,8 +2,10 @@
 # Engine benchmark side by side with LAMMPS (docs/engine.md).
 #   benchmarks/engine/run_engine_bench.sh [BUILD_DIR] [REPETITIONS]
 # Builds nothing: BUILD_DIR (default build-bench) must hold benchmarks/engine/rptdem_bench_engine.
-# The LAMMPS inputs are looked up as ../shared/anchors/lammps relative to the repo root;
-# without them (or without `lmp`) LAMMPS is skipped with a message.
+# LAMMPS inputs: benchmarks/engine/lammps/prep.in builds the 3D packing once (50,000
+# spheres), bench.in times gran/hooke/history on it; the engine reads the same packing.
+# Without `lmp` on PATH LAMMPS is skipped with a message (the engine then uses its own
+# lattice packing).
 # Prints medians: seconds per contact-step and per particle-step, 1 and 2 threads, and the
 # ratio rptdem / LAMMPS per contact-step on the same 3D packing.
 set -euo pipefail
@@ -11,24 +13,24 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 BUILD="${1:-$ROOT/build-bench}"
 REPS="${2:-5}"
 BIN="$BUILD/benchmarks/engine/rptdem_bench_engine"
-ANCH="$ROOT/../shared/anchors/lammps"
+LMP_IN="$ROOT/benchmarks/engine/lammps"
 WORK="$BUILD/bench-engine-work"
 mkdir -p "$WORK"
 [ -x "$BIN" ] || { echo "missing $BIN: build target rptdem_bench_engine first" >&2; exit 1; }
 
 have_lmp=0
-if command -v lmp >/dev/null 2>&1 && [ -f "$ANCH/in.prep" ] && [ -f "$ANCH/in.bench" ]; then
+if command -v lmp >/dev/null 2>&1; then
   have_lmp=1
 else
-  echo "LAMMPS skipped: need 'lmp' on PATH and $ANCH/in.prep, in.bench" >&2
+  echo "LAMMPS skipped: need 'lmp' on PATH (Debian package lammps)" >&2
 fi
 
 DATA=""
 if [ $have_lmp = 1 ]; then
   DATA="$WORK/packing_50k.data"
   if [ ! -f "$DATA" ]; then
-    echo "building the 50k-sphere packing with LAMMPS (in.prep, once)..." >&2
-    (cd "$WORK" && lmp -in "$ANCH/in.prep" -var NX 50 -var NY 40 -var NZ 25 -var out packing_50k \
+    echo "building the 50k-sphere packing with LAMMPS (prep.in, once)..." >&2
+    (cd "$WORK" && lmp -in "$LMP_IN/prep.in" -var nx 50 -var ny 40 -var nz 25 -var file packing_50k \
        -log prep.log -screen none)
   fi
 fi
@@ -43,10 +45,10 @@ if [ $have_lmp = 1 ]; then
     for r in $(seq 1 "$REPS"); do
       log="lmp_t${t}_r${r}.log"
       if [ "$t" = 1 ]; then
-        (cd "$WORK" && lmp -in "$ANCH/in.bench" -var data "$DATA" -var model hooke -log "$log" -screen none)
+        (cd "$WORK" && lmp -in "$LMP_IN/bench.in" -var data "$DATA" -log "$log" -screen none)
       elif command -v mpirun >/dev/null 2>&1; then
-        (cd "$WORK" && mpirun --allow-run-as-root --oversubscribe -np 2 lmp -in "$ANCH/in.bench" \
-           -var data "$DATA" -var model hooke -log "$log" -screen none) ||
+        (cd "$WORK" && mpirun --allow-run-as-root --oversubscribe -np 2 lmp -in "$LMP_IN/bench.in" \
+           -var data "$DATA" -log "$log" -screen none) ||
           echo "mpirun -np 2 failed: LAMMPS 2-rank row skipped" >&2
       else
         echo "no mpirun: LAMMPS 2-rank row skipped" >&2
