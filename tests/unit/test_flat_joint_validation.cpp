@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 using namespace rptdem;
 
@@ -116,8 +117,8 @@ TEST_CASE_TEMPLATE("flat_joint install values are validated by initial()", Law, 
 }
 
 TEST_CASE("tan_phi() follows phi_deg when params of different angles alternate or change") {
-  // tan_phi() keeps the last angle and its tangent per thread; a stale value would shift
-  // every shear strength. Expected values are std::tan of the angle in radians.
+  // A stale tangent would shift every shear strength. Expected values are std::tan of the
+  // angle in radians.
   const double pi = 3.14159265358979323846;
   auto a = fjt::params<law2>();
   auto b = a;
@@ -131,4 +132,88 @@ TEST_CASE("tan_phi() follows phi_deg when params of different angles alternate o
   CHECK(a.tan_phi() == std::tan(10.0 * (pi / 180.0)));
   a.phi_deg = 0.0;
   CHECK(a.tan_phi() == 0.0);
+}
+
+TEST_CASE("validate() fills the derived values with their definitions") {
+  const double pi = 3.14159265358979323846;
+  auto p = fjt::params<law2>();
+  for (const double deg : {0.0, 10.0, 30.0, 45.0, 89.999}) {
+    p.phi_deg = deg;
+    p.validate();
+    CHECK(p.derived.phi_deg == deg);
+    CHECK(p.derived.tan_phi == std::tan(deg * (pi / 180.0)));
+    CHECK(p.tan_phi() == std::tan(deg * (pi / 180.0)));
+  }
+  // Never validated, or changed after validate(): tan_phi() still follows phi_deg.
+  auto q = fjt::params<law2>();
+  CHECK(q.tan_phi() == std::tan(30.0 * (pi / 180.0)));
+  q.validate();
+  q.phi_deg = 20.0;
+  CHECK(q.tan_phi() == std::tan(20.0 * (pi / 180.0)));
+  const law2::params d{};  // the defaults are consistent: phi 0, tan 0
+  CHECK(d.tan_phi() == 0.0);
+  CHECK(d.derived.tan_phi == 0.0);
+}
+
+namespace {
+
+// Exact equality of everything a step hands the host.
+template <class R>
+bool same_result(const R& x, const R& y) {
+  bool ok = x.force == y.force && x.moment1 == y.moment1 && x.moment2 == y.moment2 &&
+            x.fn == y.fn && x.energy.strain == y.energy.strain &&
+            x.energy.slip == y.energy.slip && x.energy.creep == y.energy.creep &&
+            x.events == y.events && x.bonded == y.bonded && x.break_count == y.break_count &&
+            x.next.creep_slip == y.next.creep_slip;
+  for (std::size_t e = 0; e < x.next.elem.size(); ++e) {
+    const auto &a = x.next.elem[e], &b = y.next.elem[e];
+    ok = ok && a.fn == b.fn && a.fs == b.fs && a.mu_c == b.mu_c && a.bonded == b.bonded;
+  }
+  return ok;
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("evaluate() keeps no state between calls: two friction angles alternate",
+                   Law, law2, law3) {
+  // Bonded elements sheared under pressure break when |F_s| > (c + sigma tan phi) A_e, so
+  // the step of the break depends on phi. Contacts with phi = 10 and 45 deg evaluated in
+  // turn must give what each gives alone.
+  constexpr int D = Law::dim;
+  using result = typename Law::result;
+  auto a = fjt::params<Law>();
+  a.phi_deg = 10.0;
+  a.validate();
+  auto b = a;
+  b.phi_deg = 45.0;
+  b.validate();
+  const auto k0 = fjt::kin<D>();  // installed touching, stress-free
+  auto k = k0;
+  k.gap = -2e-7;                          // sigma = k_n 2e-7 = 2 MPa
+  k.velocity = 0.2 * fjt::in_plane<D>();  // k_s A du grows 1 MPa a step
+  const int steps = 40;
+  auto alone = [&](const typename Law::params& p) {
+    std::vector<result> out;
+    auto s = Law::initial(p, k0);
+    for (int i = 0; i < steps; ++i) {
+      out.push_back(Law::evaluate(p, s, k));
+      s = out.back().next;
+    }
+    return out;
+  };
+  const auto ra = alone(a), rb = alone(b);
+  auto sa = Law::initial(a, k0), sb = Law::initial(b, k0);
+  int differ = 0;
+  for (int i = 0; i < steps; ++i) {
+    const auto x = Law::evaluate(a, sa, k);
+    const auto y = Law::evaluate(b, sb, k);
+    CHECK(same_result(x, ra[static_cast<std::size_t>(i)]));
+    CHECK(same_result(y, rb[static_cast<std::size_t>(i)]));
+    if (!same_result(x, y)) ++differ;
+    sa = x.next;
+    sb = y.next;
+  }
+  CHECK(differ > 0);  // the angles matter in this loading
+  CHECK(ra.back().bonded == 0);  // both broke within the run
+  CHECK(rb.back().bonded == 0);
 }

@@ -13,7 +13,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
 
 namespace rptdem {
 
@@ -63,6 +62,17 @@ struct flat_joint_params_base {
   int quad_points = 8;
   rpt_scope scope = rpt_scope::element;
 
+  /// Values computed from the fields above, filled by validate() so that evaluate() need
+  /// not recompute them (std::tan alone cost 5 % of a UCMCT step). Each records the field it
+  /// came from; an accessor whose field has changed since (or was never validated) computes
+  /// the value afresh, so a result never depends on whether or when validate() ran.
+  struct derived_values {
+    double phi_deg = 0.0;  ///< the angle tan_phi belongs to [deg]
+    double tan_phi = 0.0;  ///< tan(phi_deg) [-]
+  };
+  /// Filled by validate(), which stays const: the values are a function of the fields.
+  mutable derived_values derived{};
+
   void validate_base() const {
     if (emod != 0.0) {
       check::positive("emod", emod, "Pa");
@@ -86,18 +96,17 @@ struct flat_joint_params_base {
     if (quad_points < 0 || quad_points > fj_max_quad_points)
       throw parameter_error("quad_points", quad_points, "-", "must lie in [0, 32]");
     check::enumerator("scope", scope, rpt_scope_count);
+    derived = {phi_deg, tan_of_deg(phi_deg)};
   }
 
-  /// tan(phi), the pressure sensitivity of the element shear strength.
-  /// Every bonded contact asks for it once per step, and std::tan cost 5 % of a UCMCT step:
-  /// the last angle and its tangent are kept per thread (exact; a new angle recomputes).
+  /// tan(phi), the pressure sensitivity of the element shear strength (theory §3.6).
   double tan_phi() const {
-    thread_local double last_deg = std::numeric_limits<double>::quiet_NaN(), last_tan = 0.0;
-    if (!(phi_deg == last_deg)) {
-      last_tan = std::tan(phi_deg * (3.14159265358979323846 / 180.0));
-      last_deg = phi_deg;
-    }
-    return last_tan;
+    return derived.phi_deg == phi_deg ? derived.tan_phi : tan_of_deg(phi_deg);
+  }
+
+  /// tan of an angle in degrees, the one definition of tan_phi.
+  static double tan_of_deg(double deg) {
+    return std::tan(deg * (3.14159265358979323846 / 180.0));
   }
 };
 
