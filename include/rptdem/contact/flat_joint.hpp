@@ -184,203 +184,284 @@ struct flat_joint_model {
   static result evaluate(const params& p, const state& s, const kinematics& k) {
     result r;
     r.next = s;
-    const auto& L = geometry::get();
+    const step_frame f = frame_of(p, s, k, r.next);
+    element_sums sum{};
+    for (int e = 0; e < elements; ++e) element_step(p, s, k, f, e, r, sum);
+    if (p.scope != rpt_scope::element) relax_contact(p, k, f, sum.unit, r);
+    resultants(k, f, sum, r);
+    activity(p, k, sum, r);
+    return r;
+  }
+
+ private:
+  using element_geometry = typename geometry::element;
+  using element_result = std::conditional_t<Dim == 2, fj::resultant2, fj::resultant3>;
+
+  /// What every element of the step shares (3.4): stiffness per area, the interface frame,
+  /// the gap field g(x) = g_s + w.x and the relative shear displacement increment.
+  struct step_frame {
+    double kn = 0.0, ks = 0.0;  ///< stiffness per area [Pa/m]
+    double radius = 0.0;        ///< R [m]
+    double area = 0.0;          ///< interface area [m^2]
+    double gs = 0.0;            ///< centre gap g_s, drift free [m]
+    double theta = 0.0;         ///< 2D: bending rotation theta_b [rad]
+    double ws = 0.0, wt = 0.0;  ///< 3D: gap slopes along s and t [-]
+    double du_s = 0.0, du_t = 0.0;  ///< shear increment along s, t (2D: t) [m]
+    double dtw = 0.0;               ///< 3D: twist increment d theta . n [rad]
+    Eigen::Vector3d sa = Eigen::Vector3d::Zero(), ta = Eigen::Vector3d::Zero();  ///< 3D s, t
+  };
+
+  /// The frame of the step from the previous one and the kinematics; writes the rotations,
+  /// s axis and normal of the next state.
+  static step_frame frame_of(const params& p, const state& s, const kinematics& k, state& next) {
+    step_frame f;
     const vec<Dim>& n = k.normal;
     const auto [kn, ks] = per_area(p, k);
-    const double R = s.radius;
+    f.kn = kn;
+    f.ks = ks;
+    f.radius = s.radius;
+    f.gs = k.gap - s.gap_ref;  // (3.4)
     const double dt = k.dt;
-    const double gs = k.gap - s.gap_ref;  // centre gap, drift free (3.4)
-
-    // Interface frame, rotation increments and the gap field g(x) = g_s + w.x.
-    [[maybe_unused]] Eigen::Vector3d sa, ta;
-    [[maybe_unused]] double theta = 0.0, du_t = 0.0;               // 2D
-    [[maybe_unused]] double ws = 0.0, wt = 0.0, du_s = 0.0, dtw = 0.0;  // 3D
     if constexpr (Dim == 2) {
-      theta = s.theta_b + (k.spin2 - k.spin1) * dt;
-      du_t = k.velocity.dot(tangent2(n)) * dt;
-      r.next.theta_b = theta;
+      f.theta = s.theta_b + (k.spin2 - k.spin1) * dt;
+      f.du_t = k.velocity.dot(tangent2(n)) * dt;
+      next.theta_b = f.theta;
     } else {
-      sa = carry_in_plane(unpack<3>(s.s_axis), unpack<3>(s.normal), n, k.spin1, k.spin2, dt);
+      Eigen::Vector3d sa =
+          carry_in_plane(unpack<3>(s.s_axis), unpack<3>(s.normal), n, k.spin1, k.spin2, dt);
       sa -= sa.dot(n) * n;
       const double sn = sa.norm();
-      sa = sn > 0.0 ? Eigen::Vector3d(sa / sn) : fj::any_perpendicular(n);
-      ta = n.cross(sa);
+      f.sa = sn > 0.0 ? Eigen::Vector3d(sa / sn) : fj::any_perpendicular(n);
+      f.ta = n.cross(f.sa);
       const Eigen::Vector3d dth = (k.spin2 - k.spin1) * dt;
-      dtw = dth.dot(n);
-      const Eigen::Vector3d dthb = dth - dtw * n;
-      const double bs = s.theta_b[0] + dthb.dot(sa);
-      const double bt = s.theta_b[1] + dthb.dot(ta);
-      ws = -bt;  // (theta_b x x).n = b_s x_t - b_t x_s
-      wt = bs;
+      f.dtw = dth.dot(n);
+      const Eigen::Vector3d dthb = dth - f.dtw * n;
+      const double bs = s.theta_b[0] + dthb.dot(f.sa);
+      const double bt = s.theta_b[1] + dthb.dot(f.ta);
+      f.ws = -bt;  // (theta_b x x).n = b_s x_t - b_t x_s
+      f.wt = bs;
       const Eigen::Vector3d du = k.velocity * dt;
-      du_s = du.dot(sa);
-      du_t = du.dot(ta);
-      r.next.theta_b = {bs, bt};
-      r.next.theta_t = s.theta_t + dtw;
-      r.next.s_axis = pack<3>(sa);
+      f.du_s = du.dot(f.sa);
+      f.du_t = du.dot(f.ta);
+      next.theta_b = {bs, bt};
+      next.theta_t = s.theta_t + f.dtw;
+      next.s_axis = pack<3>(f.sa);
     }
-    r.next.normal = pack<Dim>(n);
+    next.normal = pack<Dim>(n);
+    f.area = fj::interface_of<Dim>(f.radius, thickness_2d).area;
+    return f;
+  }
 
-    const bool by_element = p.scope == rpt_scope::element;
-    const double area_total = fj::interface_of<Dim>(R, thickness_2d).area;
-    double tan_phi = -1.0;  // computed on first use
-    double fn_sum = 0.0, px_sum = 0.0, py_sum = 0.0, strain_n = 0.0;
-    std::array<bool, elements> unit{};  // unbonded, compressed: joins the contact-scope unit
-    bool any_closed = false;            // some element centroid gap <= 0
-    int bonded = 0;
+  /// What the element pass leaves for the contact-scope RPT, the resultants and deletion.
+  struct element_sums {
+    double fn = 0.0, px = 0.0, py = 0.0;  ///< sum F_n [N], sum P (3D: P_s, P_t) [N m]
+    double strain_n = 0.0;                ///< normal strain energy [J]
+    std::array<bool, elements> unit{};    ///< unbonded, compressed: joins the contact unit
+    bool any_closed = false;              ///< some element centroid gap <= 0
+    int bonded = 0;                       ///< elements bonded after the step
+  };
 
+  /// One element in the step: trial force, centroid and gap, its slip increment.
+  struct element_trial {
+    double f1 = 0.0, f2 = 0.0;  ///< shear force in frame components (2D: f1) [N]
+    double du_mag = 0.0;        ///< |shear increment| [m]
+    double x1 = 0.0, x2 = 0.0;  ///< centroid (2D: xi; 3D: x_s, x_t) [m]
+    double gap = 0.0;           ///< gap at the centroid [m]
+  };
+
+  /// Trial shear force (3.5) and the centroid gap of element ge with shear stiffness kse.
+  static element_trial trial_of(const step_frame& f, const element_geometry& ge,
+                                const fj_element_state<Dim>& es, double kse) {
+    element_trial t;
+    if constexpr (Dim == 2) {
+      t.x1 = ge.xc * f.radius;
+      t.f1 = es.fs - kse * f.du_t;
+      t.du_mag = std::fabs(f.du_t);
+      t.gap = f.gs - f.theta * t.x1;
+    } else {
+      t.x1 = ge.x_s * f.radius;
+      t.x2 = ge.x_t * f.radius;
+      const double d1 = f.du_s - f.dtw * t.x2, d2 = f.du_t + f.dtw * t.x1;  // + d theta_t n x x_e
+      t.f1 = es.fs[0] - kse * d1;
+      t.f2 = es.fs[1] - kse * d2;
+      t.du_mag = fj::norm2(d1, d2);
+      t.gap = f.gs + f.ws * t.x1 + f.wt * t.x2;
+    }
+    return t;
+  }
+
+  /// Element e of the step: its trial, its bonded or unbonded update, and the sums.
+  static void element_step(const params& p, const state& s, const kinematics& k,
+                           const step_frame& f, int e, result& r, element_sums& sum) {
+    const auto ue = static_cast<std::size_t>(e);
+    const auto& ge = geometry::get().e[ue];
+    const auto& es = s.elem[ue];
+    auto& en = r.next.elem[ue];
+    const double kse = f.ks * element_area(ge, f.radius);
+    element_trial t = trial_of(f, ge, es, kse);
+    if (!(t.gap > 0.0)) sum.any_closed = true;
+    const element_result res = es.bonded ? bonded_step(p, s, k, f, e, t, en, r, sum.bonded)
+                                         : unbonded_step(p, k, f, e, es, t, en, r, sum.unit[ue]);
+    en.fn = res.fn;
+    if constexpr (Dim == 2) {
+      en.fs = t.f1;
+      sum.px += res.px;
+    } else {
+      en.fs = {t.f1, t.f2};
+      sum.px += res.ps;
+      sum.py += res.pt;
+    }
+    sum.fn += res.fn;
+    sum.strain_n += res.energy;
+  }
+
+  /// A bonded element (3.6): the strength checks on the trial force. A broken element is
+  /// unbonded from here on (no tension) and its breakage is recorded in r.
+  static element_result bonded_step(const params& p, const state& s, const kinematics& k,
+                                    const step_frame& f, int e, element_trial& t,
+                                    fj_element_state<Dim>& en, result& r, int& bonded) {
+    const auto& ge = geometry::get().e[static_cast<std::size_t>(e)];
+    en.sliding = false;
+    const break_mode mode = strength_check(p, s, f.kn, element_area(ge, f.radius), t, en);
+    if (mode == break_mode::none) {
+      ++bonded;
+      return bonded_element(ge, f);
+    }
+    en.bonded = false;
+    en.mode = mode;
+    const element_result res = unbonded_element(ge, f, p.quad_points);
+    if (!(res.fn > 0.0)) {
+      t.f1 = t.f2 = 0.0;
+      en.residual = false;
+    }
+    auto& b = r.breaks[static_cast<std::size_t>(r.break_count++)];
+    b.element = e;
+    b.mode = mode;
+    b.position = k.point + in_plane(t.x1, t.x2, k.normal, f.sa);
+    b.time = k.time;
+    r.events |= contact_event::bond_broke;
+    return res;
+  }
+
+  /// Strength of a bonded element of area ae (3.6 steps 1-2): tension -sigma > sigma_c, or
+  /// shear |F_s| > (c + sigma tan phi) A_e, which leaves the residual or zero shear force.
+  static break_mode strength_check(const params& p, const state& s, double kn, double ae,
+                                   element_trial& t, fj_element_state<Dim>& en) {
+    const double sigma = -kn * t.gap;  // mean element pressure = F_n/A_e (fj_sigma)
+    if (-sigma > s.sigma_c) {
+      t.f1 = t.f2 = 0.0;
+      return break_mode::tension;
+    }
+    const double fs_mag = fj::norm2(t.f1, t.f2);
+    if (!(fs_mag > (s.coh + sigma * p.tan_phi()) * ae)) return break_mode::none;
+    if (p.res_mode == fj_residual::residual) {
+      const double cap = ae * (p.coh_res + p.mu * std::max(sigma, 0.0));
+      if (fs_mag > cap) {
+        const double c = cap / fs_mag;
+        t.f1 *= c;
+        t.f2 *= c;
+      }
+      en.residual = true;
+    } else {
+      t.f1 = t.f2 = 0.0;
+    }
+    return break_mode::shear;
+  }
+
+  /// An unbonded element (3.7): open, it carries nothing; closed, the Coulomb cap, then RPT
+  /// on its own (element scope) or as part of the contact's unit (3.12).
+  static element_result unbonded_step(const params& p, const kinematics& k, const step_frame& f,
+                                      int e, const fj_element_state<Dim>& es, element_trial& t,
+                                      fj_element_state<Dim>& en, result& r, bool& in_unit) {
+    const auto& ge = geometry::get().e[static_cast<std::size_t>(e)];
+    const element_result res = unbonded_element(ge, f, p.quad_points);
+    if (!(res.fn > 0.0)) {
+      t.f1 = t.f2 = 0.0;
+      en.residual = false;
+      en.sliding = false;
+      return res;
+    }
+    const double ae = element_area(ge, f.radius);
+    const double kse = f.ks * ae;
+    coulomb_cap(p, k, ae, kse, res.fn, es, t, en, r);
+    if (p.scope == rpt_scope::element) {
+      relax_element(p, k, f, ae, kse, res.fn, es, t, en, r);
+    } else {
+      in_unit = true;
+    }
+    return res;
+  }
+
+  /// |F_s| <= mu F_n (+ A_e c_r for a residual element) with the kinetics' mu of the step.
+  static void coulomb_cap(const params& p, const kinematics& k, double ae, double kse, double fn,
+                          const fj_element_state<Dim>& es, element_trial& t,
+                          fj_element_state<Dim>& en, result& r) {
+    const double mu = Kinetics::friction(p.rpt, es.mu_c, t.du_mag, k.dt);
+    const double fmax = mu * fn + (es.residual ? ae * p.coh_res : 0.0);
+    const double ft = fj::norm2(t.f1, t.f2);
+    en.sliding = ft > fmax;
+    if (!en.sliding) return;
+    const double c = fmax / ft;
+    t.f1 *= c;
+    t.f2 *= c;
+    r.energy.slip += fmax * (ft - fmax) / kse;
+    r.events |= contact_event::slipping;
+    if (!es.sliding) r.events |= contact_event::slip_onset;
+  }
+
+  /// RPT of one element as its own frictional unit (3.12, element scope).
+  static void relax_element(const params& p, const kinematics& k, const step_frame& f,
+                            double ae, double kse, double fn, const fj_element_state<Dim>& es,
+                            element_trial& t, fj_element_state<Dim>& en, result& r) {
+    const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(t.f1, t.f2), fn, kse, k.dt);
+    if (rel.crept) {
+      t.f1 *= rel.factor;
+      t.f2 *= rel.factor;
+      r.energy.creep += rel.creep_energy;
+      r.next.creep_slip += f.area > 0.0 ? rel.creep_slip * ae / f.area : 0.0;
+      r.events |= contact_event::crept;
+    }
+    en.mu_c = Kinetics::next_mu(p.rpt, es.mu_c, rel);
+  }
+
+  /// RPT per contact (3.12): one unit of stiffness sum k_s A_e, m = |sum F_s| / sum F_n.
+  static void relax_contact(const params& p, const kinematics& k, const step_frame& f,
+                            const std::array<bool, elements>& unit, result& r) {
+    const auto& L = geometry::get();
+    double fn_u = 0.0, ks_u = 0.0, s1 = 0.0, s2 = 0.0;
+    bool any = false;
     for (int e = 0; e < elements; ++e) {
       const auto ue = static_cast<std::size_t>(e);
-      const auto& ge = L.e[ue];
-      const auto& es = s.elem[ue];
-      auto& en = r.next.elem[ue];
-      const double ae = element_area(ge, R);
-      const double kse = ks * ae;
-
-      // Trial shear force (3.5) in frame components.
-      double f1, f2 = 0.0, du_mag;
-      double x1, x2 = 0.0;  // centroid (2D: xi; 3D: x_s, x_t) [m]
-      if constexpr (Dim == 2) {
-        x1 = ge.xc * R;
-        f1 = es.fs - kse * du_t;
-        du_mag = std::fabs(du_t);
-      } else {
-        x1 = ge.x_s * R;
-        x2 = ge.x_t * R;
-        const double d1 = du_s - dtw * x2, d2 = du_t + dtw * x1;  // + d theta_t n x x_e
-        f1 = es.fs[0] - kse * d1;
-        f2 = es.fs[1] - kse * d2;
-        du_mag = fj::norm2(d1, d2);
-      }
-      const double gap_e = Dim == 2 ? gs - theta * x1 : gs + ws * x1 + wt * x2;
-      if (!(gap_e > 0.0)) any_closed = true;
-
-      auto res = es.bonded ? bonded_element(ge, R, gs, theta, ws, wt, kn)
-                           : unbonded_element(ge, R, gs, theta, ws, wt, kn, p.quad_points);
-      bool crept = false;
-      if (es.bonded) {
-        en.sliding = false;
-        const double sigma = -kn * gap_e;  // mean element pressure = F_n/A_e (fj_sigma)
-        break_mode mode = break_mode::none;
-        if (-sigma > s.sigma_c) {  // 3.6 step 1: tension
-          mode = break_mode::tension;
-          f1 = f2 = 0.0;
-        } else {  // 3.6 step 2: shear, tau_c = c + sigma tan phi
-          if (tan_phi < 0.0) tan_phi = p.tan_phi();
-          const double fs_mag = fj::norm2(f1, f2);
-          if (fs_mag > (s.coh + sigma * tan_phi) * ae) {
-            mode = break_mode::shear;
-            if (p.res_mode == fj_residual::residual) {
-              const double cap = ae * (p.coh_res + p.mu * std::max(sigma, 0.0));
-              if (fs_mag > cap) {
-                const double f = cap / fs_mag;
-                f1 *= f;
-                f2 *= f;
-              }
-              en.residual = true;
-            } else {
-              f1 = f2 = 0.0;
-            }
-          }
-        }
-        if (mode != break_mode::none) {  // now unbonded: no tension from here on
-          en.bonded = false;
-          en.mode = mode;
-          res = unbonded_element(ge, R, gs, theta, ws, wt, kn, p.quad_points);
-          if (!(res.fn > 0.0)) {
-            f1 = f2 = 0.0;
-            en.residual = false;
-          }
-          auto& b = r.breaks[static_cast<std::size_t>(r.break_count++)];
-          b.element = e;
-          b.mode = mode;
-          b.position = k.point + in_plane(x1, x2, n, sa);
-          b.time = k.time;
-          r.events |= contact_event::bond_broke;
-        } else {
-          ++bonded;
-        }
-      } else if (!(res.fn > 0.0)) {  // 3.7: an open element carries nothing
-        f1 = f2 = 0.0;
-        en.residual = false;
-        en.sliding = false;
-      } else {  // 3.7: Coulomb, then RPT
-        const double mu = Kinetics::friction(p.rpt, es.mu_c, du_mag, dt);
-        const double fmax = mu * res.fn + (es.residual ? ae * p.coh_res : 0.0);
-        const double ft = fj::norm2(f1, f2);
-        en.sliding = ft > fmax;
-        if (en.sliding) {
-          const double f = fmax / ft;
-          f1 *= f;
-          f2 *= f;
-          r.energy.slip += fmax * (ft - fmax) / kse;
-          r.events |= contact_event::slipping;
-          if (!es.sliding) r.events |= contact_event::slip_onset;
-        }
-        if (by_element) {
-          const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(f1, f2), res.fn, kse, dt);
-          if (rel.crept) {
-            f1 *= rel.factor;
-            f2 *= rel.factor;
-            r.energy.creep += rel.creep_energy;
-            r.next.creep_slip += area_total > 0.0 ? rel.creep_slip * ae / area_total : 0.0;
-            crept = true;
-          }
-          en.mu_c = Kinetics::next_mu(p.rpt, es.mu_c, rel);
-        } else {
-          unit[ue] = true;
-        }
-      }
-      if (crept) r.events |= contact_event::crept;
-      en.fn = res.fn;
-      if constexpr (Dim == 2) {
-        en.fs = f1;
-        px_sum += res.px;
-      } else {
-        en.fs = {f1, f2};
-        px_sum += res.ps;
-        py_sum += res.pt;
-      }
-      fn_sum += res.fn;
-      strain_n += res.energy;
+      if (!unit[ue]) continue;
+      any = true;
+      const auto& en = r.next.elem[ue];
+      fn_u += en.fn;
+      ks_u += f.ks * element_area(L.e[ue], f.radius);
+      s1 += fs_component(en, 0);
+      s2 += fs_component(en, 1);
     }
-
-    // RPT per contact (3.12): one unit of stiffness sum k_s A_e, m = |sum F_s| / sum F_n.
-    if (!by_element) {
-      double fn_u = 0.0, ks_u = 0.0, s1 = 0.0, s2 = 0.0;
-      bool any = false;
+    if (!any) return;
+    const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(s1, s2), fn_u, ks_u, k.dt);
+    if (rel.crept) {
       for (int e = 0; e < elements; ++e) {
         const auto ue = static_cast<std::size_t>(e);
         if (!unit[ue]) continue;
-        any = true;
-        const auto& en = r.next.elem[ue];
-        fn_u += en.fn;
-        ks_u += ks * element_area(L.e[ue], R);
-        s1 += fs_component(en, 0);
-        s2 += fs_component(en, 1);
+        auto& en = r.next.elem[ue];
+        const double kse = f.ks * element_area(L.e[ue], f.radius);
+        r.energy.creep += 0.5 * fs_squared(en) * (1.0 - rel.factor * rel.factor) / kse;
+        scale_fs(en, rel.factor);
       }
-      if (any) {
-        const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(s1, s2), fn_u, ks_u, dt);
-        if (rel.crept) {
-          const double f = rel.factor;
-          for (int e = 0; e < elements; ++e) {
-            const auto ue = static_cast<std::size_t>(e);
-            if (!unit[ue]) continue;
-            auto& en = r.next.elem[ue];
-            const double kse = ks * element_area(L.e[ue], R);
-            const double f2 = fs_component(en, 0) * fs_component(en, 0) +
-                              fs_component(en, 1) * fs_component(en, 1);
-            r.energy.creep += 0.5 * f2 * (1.0 - f * f) / kse;
-            scale_fs(en, f);
-          }
-          r.next.creep_slip += rel.creep_slip;
-          r.events |= contact_event::crept;
-        }
-        for (auto& en : r.next.elem) en.mu_c = Kinetics::next_mu(p.rpt, en.mu_c, rel);
-      }
+      r.next.creep_slip += rel.creep_slip;
+      r.events |= contact_event::crept;
     }
+    for (auto& en : r.next.elem) en.mu_c = Kinetics::next_mu(p.rpt, en.mu_c, rel);
+  }
 
-    // Resultants (3.8) and energies.
+  /// Resultants (3.8): F_c = sum (F_n n + F_s), M_c = sum (M_n + x_e x F_s); strain energy.
+  static void resultants(const kinematics& k, const step_frame& f, const element_sums& sum,
+                         result& r) {
+    const auto& L = geometry::get();
+    const vec<Dim>& n = k.normal;
     double fs1 = 0.0, fs2 = 0.0, twist = 0.0, strain_s = 0.0;
     for (int e = 0; e < elements; ++e) {
       const auto ue = static_cast<std::size_t>(e);
@@ -388,34 +469,33 @@ struct flat_joint_model {
       const double a = fs_component(en, 0), b = fs_component(en, 1);
       fs1 += a;
       fs2 += b;
-      const double kse = ks * element_area(L.e[ue], R);
+      const double kse = f.ks * element_area(L.e[ue], f.radius);
       if (kse > 0.0) strain_s += 0.5 * (a * a + b * b) / kse;
-      if constexpr (Dim == 3) twist += (L.e[ue].x_s * b - L.e[ue].x_t * a) * R;  // x_e x F_s
+      if constexpr (Dim == 3) twist += (L.e[ue].x_s * b - L.e[ue].x_t * a) * f.radius;
     }
     if constexpr (Dim == 2) {
-      r.force = fn_sum * n + fs1 * tangent2(n);
-      r.moment_c = -px_sum;  // x x n = -xi z
+      r.force = sum.fn * n + fs1 * tangent2(n);
+      r.moment_c = -sum.px;  // x x n = -xi z
     } else {
-      r.force = fn_sum * n + fs1 * sa + fs2 * ta;
-      r.moment_c = py_sum * sa - px_sum * ta + twist * n;  // x x n = x_t s - x_s t
+      r.force = sum.fn * n + fs1 * f.sa + fs2 * f.ta;
+      r.moment_c = sum.py * f.sa - sum.px * f.ta + twist * n;  // x x n = x_t s - x_s t
     }
     r.moment2 = moment_of<Dim>(k.branch2, r.force) + r.moment_c;
     r.moment1 = -(moment_of<Dim>(k.branch1, r.force) + r.moment_c);
-    r.fn = fn_sum;
-    r.energy.strain = strain_n + strain_s;
-    r.bonded = bonded;
-    if (bonded == 0) {
-      bool carries = false;
-      for (const auto& en : r.next.elem) carries = carries || en.fn > 0.0;
-      if (!carries) r.events |= contact_event::separated;
-      r.deletable = k.gap > p.g_install && !any_closed;
-    }
-    return r;
+    r.fn = sum.fn;
+    r.energy.strain = sum.strain_n + strain_s;
   }
 
- private:
-  using element_geometry = typename geometry::element;
-  using element_result = std::conditional_t<Dim == 2, fj::resultant2, fj::resultant3>;
+  /// Bonded count, separation, and whether the host may delete the contact (3.10).
+  static void activity(const params& p, const kinematics& k, const element_sums& sum,
+                       result& r) {
+    r.bonded = sum.bonded;
+    if (sum.bonded != 0) return;
+    bool carries = false;
+    for (const auto& en : r.next.elem) carries = carries || en.fn > 0.0;
+    if (!carries) r.events |= contact_event::separated;
+    r.deletable = k.gap > p.g_install && !sum.any_closed;
+  }
 
   static double element_area(const element_geometry& g, double radius) {
     if constexpr (Dim == 2) {
@@ -425,21 +505,22 @@ struct flat_joint_model {
     }
   }
 
-  static element_result bonded_element(const element_geometry& g, double radius, double gs,
-                                       double theta, double ws, double wt, double kn) {
+  static element_result bonded_element(const element_geometry& g, const step_frame& f) {
     if constexpr (Dim == 2) {
-      return fj::bonded_segment(g.a * radius, g.b * radius, gs, theta, kn, thickness_2d);
+      return fj::bonded_segment(g.a * f.radius, g.b * f.radius, f.gs, f.theta, f.kn,
+                                thickness_2d);
     } else {
-      return fj::bonded_sector(g, radius, gs, ws, wt, kn);
+      return fj::bonded_sector(g, f.radius, f.gs, f.ws, f.wt, f.kn);
     }
   }
 
-  static element_result unbonded_element(const element_geometry& g, double radius, double gs,
-                                         double theta, double ws, double wt, double kn, int nq) {
+  static element_result unbonded_element(const element_geometry& g, const step_frame& f,
+                                         int nq) {
     if constexpr (Dim == 2) {
-      return fj::unbonded_segment(g.a * radius, g.b * radius, gs, theta, kn, thickness_2d);
+      return fj::unbonded_segment(g.a * f.radius, g.b * f.radius, f.gs, f.theta, f.kn,
+                                  thickness_2d);
     } else {
-      return fj::unbonded_sector(g, radius, gs, ws, wt, kn, nq);
+      return fj::unbonded_sector(g, f.radius, f.gs, f.ws, f.wt, f.kn, nq);
     }
   }
 
@@ -449,6 +530,9 @@ struct flat_joint_model {
     } else {
       return e.fs[static_cast<std::size_t>(i)];
     }
+  }
+  static double fs_squared(const fj_element_state<Dim>& e) {
+    return fs_component(e, 0) * fs_component(e, 0) + fs_component(e, 1) * fs_component(e, 1);
   }
   static void scale_fs(fj_element_state<Dim>& e, double f) {
     if constexpr (Dim == 2) {
