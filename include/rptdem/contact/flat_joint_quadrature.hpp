@@ -37,33 +37,34 @@ struct gl_rule {
   int n = 0;
 };
 
+/// P_n(x) and its derivative P_n'(x), by the three-term recurrence.
+struct legendre_value {
+  double p = 0.0;
+  double dp = 0.0;
+};
+inline legendre_value legendre(int n, double x) {
+  double p0 = 1.0, p1 = x;
+  for (int k = 2; k <= n; ++k) {
+    const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+    p0 = p1;
+    p1 = p2;
+  }
+  return {p1, n * (x * p1 - p0) / (x * x - 1.0)};
+}
+
 /// Nodes by Newton iteration on the Legendre polynomial P_n (converges to round-off).
 inline gl_rule make_gl_rule(int n) {
   gl_rule r;
   r.n = n;
   for (int i = 0; i < n; ++i) {
     double x = std::cos(pi * (i + 0.75) / (n + 0.5));
-    double dp = 1.0;
     for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (x * p1 - p0) / (x * x - 1.0);
-      const double dx = p1 / dp;
+      const legendre_value l = legendre(n, x);
+      const double dx = l.p / l.dp;
       x -= dx;
       if (std::fabs(dx) < 1e-16) break;
     }
-    // One more derivative at the converged node for the weight.
-    double p0 = 1.0, p1 = x;
-    for (int k = 2; k <= n; ++k) {
-      const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-      p0 = p1;
-      p1 = p2;
-    }
-    dp = n * (x * p1 - p0) / (x * x - 1.0);
+    const double dp = legendre(n, x).dp;  // at the converged node, for the weight
     r.x[static_cast<std::size_t>(i)] = x;
     r.w[static_cast<std::size_t>(i)] = 2.0 / ((1.0 - x * x) * dp * dp);
   }

@@ -19,23 +19,34 @@ struct ball {
   double mass = 0.0;                     ///< [kg]
 };
 
+namespace detail {
+/// The frame and relative motion of ball b (piece 1) against piece 2, whose surface lies r2
+/// from its point x2 (a ball centre, or a wall point with r2 = 0), moving with velocity v2 and
+/// spin w2: normal, gap, contact point, branch vectors, velocity and spins of k.
+template <int Dim>
+inline void set_pair_motion(contact_kinematics<Dim>& k, const ball<Dim>& b, const vec<Dim>& x2,
+                            double r2, const vec<Dim>& v2, const angular<Dim>& w2) {
+  const vec<Dim> d = x2 - b.position;
+  const double dist = d.norm();
+  k.normal = dist > 0.0 ? vec<Dim>(d / dist) : vec<Dim>(vec<Dim>::UnitX());
+  k.gap = dist - b.radius - r2;  // a wall's r2 = 0 leaves dist - b.radius exact
+  k.point = b.position + (b.radius + 0.5 * k.gap) * k.normal;
+  k.branch1 = k.point - b.position;
+  k.branch2 = k.point - x2;
+  k.velocity = (v2 + spin_cross<Dim>(w2, k.branch2)) -
+               (b.velocity + spin_cross<Dim>(b.spin, k.branch1));
+  k.spin1 = b.spin;
+  k.spin2 = w2;
+}
+}  // namespace detail
+
 /// Ball-ball kinematics. The contact point is mid-overlap; coincident centres give an
 /// arbitrary but finite normal (x), never a NaN.
 template <int Dim>
 inline contact_kinematics<Dim> ball_ball(const ball<Dim>& b1, const ball<Dim>& b2, double dt,
                                          double time = 0.0) {
   contact_kinematics<Dim> k;
-  const vec<Dim> d = b2.position - b1.position;
-  const double dist = d.norm();
-  k.normal = dist > 0.0 ? vec<Dim>(d / dist) : vec<Dim>(vec<Dim>::UnitX());
-  k.gap = dist - b1.radius - b2.radius;
-  k.point = b1.position + (b1.radius + 0.5 * k.gap) * k.normal;
-  k.branch1 = k.point - b1.position;
-  k.branch2 = k.point - b2.position;
-  k.velocity = (b2.velocity + spin_cross<Dim>(b2.spin, k.branch2)) -
-               (b1.velocity + spin_cross<Dim>(b1.spin, k.branch1));
-  k.spin1 = b1.spin;
-  k.spin2 = b2.spin;
+  detail::set_pair_motion(k, b1, b2.position, b2.radius, b2.velocity, b2.spin);
   k.radius = std::fmin(b1.radius, b2.radius);
   k.length = b1.radius + b2.radius;
   const double msum = b1.mass + b2.mass;
@@ -60,17 +71,7 @@ template <int Dim>
 inline contact_kinematics<Dim> ball_wall(const ball<Dim>& b, const wall_point<Dim>& w,
                                          double dt, double time = 0.0) {
   contact_kinematics<Dim> k;
-  const vec<Dim> d = w.closest - b.position;
-  const double dist = d.norm();
-  k.normal = dist > 0.0 ? vec<Dim>(d / dist) : vec<Dim>(vec<Dim>::UnitX());
-  k.gap = dist - b.radius;
-  k.point = b.position + (b.radius + 0.5 * k.gap) * k.normal;
-  k.branch1 = k.point - b.position;
-  k.branch2 = k.point - w.closest;
-  k.velocity = (w.velocity + spin_cross<Dim>(w.spin, k.branch2)) -
-               (b.velocity + spin_cross<Dim>(b.spin, k.branch1));
-  k.spin1 = b.spin;
-  k.spin2 = w.spin;
+  detail::set_pair_motion(k, b, w.closest, 0.0, w.velocity, w.spin);
   k.radius = b.radius;
   k.length = b.radius;
   k.mass = b.mass;

@@ -44,26 +44,29 @@ inline rpt_params rpt(const eyring_params& e, dimensionless time_scale = 1.0 * s
   return make_rpt(e, time_scale.value());
 }
 
+namespace detail {
+/// The params of the linear model Law with the base values b (rpt left at its default).
+template <class Law>
+typename Law::params linear_of(const linear_params_base& b) {
+  typename Law::params p;
+  static_cast<linear_params_base&>(p) = b;
+  return p;
+}
+}  // namespace detail
+
 /// Linear-model parameters from stiffnesses and a friction coefficient; set `rpt`, then
 /// call validate().
 template <class Law>
 typename Law::params linear(stiffness kn, stiffness ks, dimensionless mu) {
-  typename Law::params p;
-  p.kn = kn.value();
-  p.ks = ks.value();
-  p.mu = mu.value();
-  return p;
+  return detail::linear_of<Law>({.kn = kn.value(), .ks = ks.value(), .mu = mu.value()});
 }
 
 /// Linear-model parameters by the deformability method (E*, kappa*); set `rpt`, then
 /// call validate().
 template <class Law>
 typename Law::params linear_deformable(pressure emod, dimensionless kratio, dimensionless mu) {
-  typename Law::params p;
-  p.emod = emod.value();
-  p.kratio = kratio.value();
-  p.mu = mu.value();
-  return p;
+  return detail::linear_of<Law>(
+      {.emod = emod.value(), .kratio = kratio.value(), .mu = mu.value()});
 }
 
 }  // namespace rptdem::units
