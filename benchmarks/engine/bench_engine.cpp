@@ -6,6 +6,7 @@
 //    no local damping), LM contacts without and with RPT; a lattice packing if no file.
 // Threads: the benchmark argument (1, 2). Counters: s_per_contact_step, s_per_particle_step.
 #include "engine/install.hpp"
+#include "engine/material.hpp"
 #include "engine/simulation.hpp"
 
 #include "rptdem/contact/flat_joint.hpp"
@@ -31,21 +32,10 @@ using hyb2 = engine::simulation<2, linear_model<2>, flat_joint_model<2, 2>>;
 
 std::unique_ptr<hyb2> bonded_2d() {
   auto s = std::make_unique<hyb2>();
-  auto& lm = std::get<0>(s->params);
-  lm.emod = 35e9;
-  lm.kratio = 2.0;
-  lm.mu = 0.6;
-  lm.rpt = presets::slate();
-  s->wall_params = lm;
-  auto& fj = std::get<1>(s->params);
-  fj.emod = 35e9;
-  fj.kratio = 2.0;
-  fj.sigma_c = 25e6;
-  fj.coh = 60e6;
-  fj.phi_deg = 30.0;
-  fj.mu = 0.6;
-  fj.g_install = 5e-5;
-  fj.rpt = presets::slate();
+  engine::set_rock(*s, {.lm = {.emod = 35e9, .kratio = 2.0, .mu = 0.6},
+                        .fj = {.emod = 35e9, .kratio = 2.0, .sigma_c = 25e6, .coh = 60e6,
+                               .phi_deg = 30.0, .mu = 0.6, .g_install = 5e-5},
+                        .wall_mu = 0.6, .rpt = presets::slate()});
   s->settings.density = 2750.0;
   const double r = 3e-4, a = 2.0 * r * 0.995;
   splitmix64 g(42);

@@ -15,6 +15,7 @@
 
 #include "rptdem/contact/flat_joint.hpp"
 #include "rptdem/contact/linear.hpp"
+#include "rptdem/contact/material.hpp"
 #include "rptdem/core/kinematics_builders.hpp"
 #include "rptdem/hybrid/assignment.hpp"
 #include "rptdem/hybrid/hybrid.hpp"
@@ -42,12 +43,8 @@ template <class Law>
 typename Law::params params_of() {
   typename Law::params p;
   if constexpr (requires { Law::elements; }) {  // flat joint
-    p.emod = 2e10;
-    p.kratio = 2.0;
-    p.sigma_c = 2e7;
-    p.coh = 4e7;
-    p.phi_deg = 30.0;
-    p.mu = 0.6;
+    set_material(p, {.emod = 2e10, .kratio = 2.0, .sigma_c = 2e7, .coh = 4e7, .phi_deg = 30.0,
+                     .mu = 0.6});
   } else {
     p.kn = 4e10;
     p.ks = 2e10;

@@ -20,6 +20,7 @@
 
 #include "rptdem/contact/flat_joint.hpp"
 #include "rptdem/contact/linear.hpp"
+#include "rptdem/contact/material.hpp"
 
 #include "rptdem/hybrid/assignment.hpp"
 #include "rptdem/hybrid/hybrid.hpp"

@@ -5,6 +5,7 @@
 
 #include "engine/genesis.hpp"
 #include "engine/install.hpp"
+#include "engine/material.hpp"
 #include "engine/protocol.hpp"
 #include "rptdem/contact/flat_joint.hpp"
 #include "rptdem/contact/linear.hpp"
@@ -18,22 +19,10 @@ namespace rptdem::test {
 using hyb2 = engine::simulation<2, linear_model<2>, flat_joint_model<2, 2>>;
 
 inline void material(hyb2& s) {
-  auto& lm = std::get<0>(s.params);
-  lm.emod = 1e9;
-  lm.kratio = 2.0;
-  lm.mu = 0.6;
-  lm.rpt = presets::slate();
-  s.wall_params = lm;
-  s.wall_params.mu = 0.0;
-  auto& fj = std::get<1>(s.params);
-  fj.emod = 1e9;
-  fj.kratio = 2.0;
-  fj.sigma_c = 1e6;
-  fj.coh = 3e6;
-  fj.phi_deg = 30.0;
-  fj.mu = 0.6;
-  fj.g_install = 2e-5;
-  fj.rpt = presets::slate();
+  engine::set_rock(s, {.lm = {.emod = 1e9, .kratio = 2.0, .mu = 0.6},
+                       .fj = {.emod = 1e9, .kratio = 2.0, .sigma_c = 1e6, .coh = 3e6,
+                              .phi_deg = 30.0, .mu = 0.6, .g_install = 2e-5},
+                       .wall_mu = 0.0, .rpt = presets::slate()});
   s.settings.density = 2500.0;
   s.settings.kappa = 1e6;  // strong creep, so RPT paths run too
 }

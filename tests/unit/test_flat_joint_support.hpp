@@ -2,6 +2,7 @@
 #pragma once
 
 #include "rptdem/contact/flat_joint.hpp"
+#include "rptdem/contact/material.hpp"
 #include "rptdem/kinetics/presets.hpp"
 
 #include <algorithm>
@@ -69,12 +70,9 @@ contact_kinematics<D> kin(double r = 1e-3, double dt = 1e-6) {
 template <class Law>
 typename Law::params params() {
   typename Law::params p;
+  set_material(p, {.sigma_c = 10e6, .coh = 20e6, .phi_deg = 30.0, .mu = 0.5});
   p.kn = 1e13;
   p.ks = 5e12;
-  p.sigma_c = 10e6;
-  p.coh = 20e6;
-  p.phi_deg = 30.0;
-  p.mu = 0.5;
   if constexpr (Law::kinetics::enabled) p.rpt = presets::slate();
   return p;
 }

@@ -5,6 +5,7 @@
 
 #include "rptdem/contact/flat_joint.hpp"
 #include "rptdem/contact/linear.hpp"
+#include "rptdem/contact/material.hpp"
 #include "rptdem/core/concepts.hpp"
 #include "rptdem/core/kinematics_builders.hpp"
 #include "rptdem/hybrid/assignment.hpp"
@@ -93,12 +94,8 @@ static_assert(sizeof(lmfj2::state::bytes) == sizeof(fj2::state));  // the larger
 template <class FJ>
 typename FJ::params fj_params() {
   typename FJ::params p;
-  p.emod = 2e10;
-  p.kratio = 2.0;
-  p.sigma_c = 2e7;
-  p.coh = 4e7;
-  p.phi_deg = 30.0;
-  p.mu = 0.6;
+  set_material(p, {.emod = 2e10, .kratio = 2.0, .sigma_c = 2e7, .coh = 4e7, .phi_deg = 30.0,
+                   .mu = 0.6});
   p.rpt = presets::slate(1e3);
   return p;
 }

@@ -7,6 +7,7 @@
 
 #include "engine/genesis.hpp"
 #include "engine/install.hpp"
+#include "engine/material.hpp"
 #include "io/config.hpp"
 
 #include "rptdem/kinetics/presets.hpp"
@@ -78,30 +79,24 @@ inline void declare_bound_keys(io::schema& s, const bound_key_defaults& d) {
 /// from the config c.
 template <class Sim>
 void configure_from(Sim& s, const io::config& c) {
-  const auto rpt = c.get<std::string>("rpt.material") == "slate" ? presets::slate()
-                                                                  : presets::pseudo_rock();
-  auto& lm = std::get<0>(s.params);
-  lm.emod = c.get<double>("lm.emod");
-  lm.kratio = c.get<double>("lm.kratio");
-  lm.mu = c.get<double>("lm.mu");
-  lm.rpt = rpt;
-  s.wall_params = lm;
-  s.wall_params.mu = c.get<double>("wall.mu");
-  auto& fj = std::get<1>(s.params);
-  fj.emod = c.get<double>("fj.emod");
-  fj.kratio = c.get<double>("fj.kratio");
-  fj.sigma_c = c.get<double>("fj.sigma_c");
-  fj.coh = c.get<double>("fj.coh");
-  fj.phi_deg = c.get<double>("fj.phi_deg");
-  fj.mu = c.get<double>("fj.mu");
-  fj.g_install = c.get<double>("fj.g_install");
-  fj.rpt = rpt;
-  s.settings.density = c.get<double>("sample.density");
-  s.settings.density_scale = c.get<double>("host.density_scale");
-  s.settings.kappa = c.get<double>("host.kappa");
-  s.settings.lab_map = c.get<double>("host.lab_map");
-  s.settings.local_damping = c.get<double>("host.damping");
-  s.settings.dt_safety = c.get<double>("host.dt_safety");
+  const auto real = [&c](const char* key) { return c.get<double>(key); };
+  const bool slate = c.get<std::string>("rpt.material") == "slate";
+  set_rock(s, {.lm = {.emod = real("lm.emod"), .kratio = real("lm.kratio"), .mu = real("lm.mu")},
+               .fj = {.emod = real("fj.emod"),
+                      .kratio = real("fj.kratio"),
+                      .sigma_c = real("fj.sigma_c"),
+                      .coh = real("fj.coh"),
+                      .phi_deg = real("fj.phi_deg"),
+                      .mu = real("fj.mu"),
+                      .g_install = real("fj.g_install")},
+               .wall_mu = real("wall.mu"),
+               .rpt = slate ? presets::slate() : presets::pseudo_rock()});
+  s.settings.density = real("sample.density");
+  s.settings.density_scale = real("host.density_scale");
+  s.settings.kappa = real("host.kappa");
+  s.settings.lab_map = real("host.lab_map");
+  s.settings.local_damping = real("host.damping");
+  s.settings.dt_safety = real("host.dt_safety");
 }
 
 /// The genesis of a box of the given size from the sample.* keys (radius expansion).
