@@ -125,13 +125,28 @@ struct fixture {
   }
 };
 
-template <class F>
-void finish(benchmark::State& st, F& f, double sum) {
+/// Times body(sum) over the benchmark's iterations, then reports the counters; sum is a
+/// checksum of the forces that keeps the work observable.
+template <class F, class Body>
+void run(benchmark::State& st, F& f, Body&& body) {
+  double sum = 0.0;
+  for (auto _ : st) {
+    body(sum);
+    benchmark::ClobberMemory();
+  }
   benchmark::DoNotOptimize(sum);
   benchmark::DoNotOptimize(f);
   st.counters["contacts_per_s"] = benchmark::Counter(
       static_cast<double>(n_contacts), benchmark::Counter::kIsIterationInvariantRate);
   st.counters["lm_fraction"] = static_cast<double>(f.pools.size(0)) / n_contacts;
+}
+
+/// One direct law call: the next state goes to out, the force's x component is returned.
+template <class Law, class S, class K>
+double step_into(const typename Law::params& p, const S& s, const K& k, S& out) {
+  const auto r = Law::evaluate(p, s, k);
+  out = r.next;
+  return r.force[0];
 }
 
 template <class H>
@@ -145,72 +160,51 @@ void bm_direct_mixed(benchmark::State& st) {
   const auto& s1 = f.pools.template get<1>();
   auto& o0 = f.out.template get<0>();
   auto& o1 = f.out.template get<1>();
-  double sum = 0.0;
-  for (auto _ : st) {
+  run(st, f, [&](double& sum) {
     for (std::size_t c = 0; c < n_contacts; ++c) {
       const contact_handle h = f.handle[c];
-      if (h.model == 0) {
-        const auto r = L0::evaluate(p0, s0[h.index], f.kin[c]);
-        o0[h.index] = r.next;
-        sum += r.force[0];
-      } else {
-        const auto r = L1::evaluate(p1, s1[h.index], f.kin[c]);
-        o1[h.index] = r.next;
-        sum += r.force[0];
-      }
+      const std::size_t i = h.index;
+      sum += h.model == 0 ? step_into<L0>(p0, s0[i], f.kin[c], o0[i])
+                          : step_into<L1>(p1, s1[i], f.kin[c], o1[i]);
     }
-    benchmark::ClobberMemory();
-  }
-  finish(st, f, sum);
+  });
 }
 
 template <class H>
 void bm_dispatch_pools(benchmark::State& st) {
   auto& f = fixture<H>::get();
-  double sum = 0.0;
-  for (auto _ : st) {
+  run(st, f, [&](double& sum) {
     for (std::size_t c = 0; c < n_contacts; ++c) {
       const contact_handle h = f.handle[c];
       sum += H::dispatch(h.model, [&](auto I) {
         constexpr std::size_t i = decltype(I)::value;
-        const auto r = H::template law<i>::evaluate(
-            std::get<i>(f.p), f.pools.template get<i>()[h.index], f.kin[c]);
-        f.out.template get<i>()[h.index] = r.next;
-        return r.force[0];
+        return step_into<typename H::template law<i>>(std::get<i>(f.p),
+                                                      f.pools.template get<i>()[h.index],
+                                                      f.kin[c], f.out.template get<i>()[h.index]);
       });
     }
-    benchmark::ClobberMemory();
-  }
-  finish(st, f, sum);
+  });
 }
 
 template <class H>
 void bm_tagged(benchmark::State& st) {
   auto& f = fixture<H>::get();
-  double sum = 0.0;
-  for (auto _ : st) {
+  run(st, f, [&](double& sum) {
     for (std::size_t c = 0; c < n_contacts; ++c) {
       const auto r = H::evaluate(f.p, f.tagged[c], f.kin[c]);
       f.tagged_out[c] = r.next;
       sum += r.force[0];
     }
-    benchmark::ClobberMemory();
-  }
-  finish(st, f, sum);
+  });
 }
 
 template <class H>
 void bm_tagged_into(benchmark::State& st) {
   auto& f = fixture<H>::get();
-  double sum = 0.0;
-  for (auto _ : st) {
-    for (std::size_t c = 0; c < n_contacts; ++c) {
-      const auto r = H::evaluate_into(f.p, f.tagged[c], f.kin[c], f.tagged_out[c]);
-      sum += r.force[0];
-    }
-    benchmark::ClobberMemory();
-  }
-  finish(st, f, sum);
+  run(st, f, [&](double& sum) {
+    for (std::size_t c = 0; c < n_contacts; ++c)
+      sum += H::evaluate_into(f.p, f.tagged[c], f.kin[c], f.tagged_out[c]).force[0];
+  });
 }
 
 template <class H>
@@ -222,28 +216,18 @@ void bm_direct_bucketed(benchmark::State& st) {
   const auto& s1 = f.pools.template get<1>();
   auto& o0 = f.out.template get<0>();
   auto& o1 = f.out.template get<1>();
-  double sum = 0.0;
-  for (auto _ : st) {
-    for (std::size_t c = 0; c < s0.size(); ++c) {
-      const auto r = L0::evaluate(std::get<0>(f.p), s0[c], f.kin_pool[0][c]);
-      o0[c] = r.next;
-      sum += r.force[0];
-    }
-    for (std::size_t c = 0; c < s1.size(); ++c) {
-      const auto r = L1::evaluate(std::get<1>(f.p), s1[c], f.kin_pool[1][c]);
-      o1[c] = r.next;
-      sum += r.force[0];
-    }
-    benchmark::ClobberMemory();
-  }
-  finish(st, f, sum);
+  run(st, f, [&](double& sum) {
+    for (std::size_t c = 0; c < s0.size(); ++c)
+      sum += step_into<L0>(std::get<0>(f.p), s0[c], f.kin_pool[0][c], o0[c]);
+    for (std::size_t c = 0; c < s1.size(); ++c)
+      sum += step_into<L1>(std::get<1>(f.p), s1[c], f.kin_pool[1][c], o1[c]);
+  });
 }
 
 template <class H>
 void bm_hybrid_bucketed(benchmark::State& st) {
   auto& f = fixture<H>::get();
-  double sum = 0.0;
-  for (auto _ : st) {
+  run(st, f, [&](double& sum) {
     H::evaluate_pools(
         f.p, f.pools,
         [&](contact_handle h) -> const contact_kinematics<2>& {
@@ -253,9 +237,7 @@ void bm_hybrid_bucketed(benchmark::State& st) {
           f.out.template get<decltype(I)::value>()[h.index] = r.next;
           sum += r.force[0];
         });
-    benchmark::ClobberMemory();
-  }
-  finish(st, f, sum);
+  });
 }
 
 }  // namespace
