@@ -71,21 +71,14 @@ int run(const io::config& cfg, const io::cli_options& opt) {
       top.ramp_fraction = cfg.get<double>("load.ramp_fraction");
       st.axes.push_back(top);
       st.axes.push_back({b.group[2], 1, engine::drive::fixed});
-      for (int f = 0; f < 2; ++f) {
+      // The lateral faces under the confinement servo: x-, x+ (and z-, z+ in 3D).
+      for (int f = 0; f < 2 * Dim - 2; ++f) {
         engine::axis_setting a;
-        a.group = b.group[f];
-        a.axis = 0;
+        a.group = b.group[f < 2 ? f : f + 2];
+        a.axis = f < 2 ? 0 : 2;
         a.target = conf;
         st.axes.push_back(a);
       }
-      if constexpr (Dim == 3)
-        for (int f = 4; f < 6; ++f) {
-          engine::axis_setting a;
-          a.group = b.group[f];
-          a.axis = 2;
-          a.target = conf;
-          st.axes.push_back(a);
-        }
       st.on_step = [&b](Sim& sim, double) { b.update_areas(sim); };
       pr.stages.push_back(st);
     }
@@ -195,10 +188,9 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     j["installation"] = {{"candidates", ir.candidates}, {"lm", ir.lm}, {"bonded", ir.bonded},
                          {"slit", ir.slit}, {"gapped", ir.gapped}};
   }
-  j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  j["threads"] = omp_get_max_threads();
-  j["config"] = io::to_json(cfg);
-  io::write_summary(out.summary_json, j);
+  io::write_run_summary(out.summary_json, j,
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(),
+                        omp_get_max_threads(), cfg);
   return 0;
 }
 
@@ -213,7 +205,6 @@ int main(int argc, char** argv) {
                       .default_out = "out/engine_run",
                       .keys = &schema},
                      [](const io::config& cfg, const io::cli_options& opt) {
-                       if (opt.threads > 0) omp_set_num_threads(opt.threads);
                        return cfg.get<int>("run.dim") == 2 ? run<2>(cfg, opt) : run<3>(cfg, opt);
                      });
 }

@@ -137,3 +137,21 @@ TEST_CASE("run_cli: resolves the config, runs the body, turns exceptions into ex
   CHECK_THROWS_AS(run_cli(0, nullptr, {.program = "prog"}, [](const config&, const cli_options&) { return 0; }),
                   std::logic_error);
 }
+
+TEST_CASE("run_cli: the thread count is --threads, else the schema's threads key") {
+  schema s;
+  s.integer("output.threads_hint", 1, "-", "threads when --threads is not given", checks::positive());
+  const cli_info info{.program = "prog", .keys = &s, .threads_key = "output.threads_hint"};
+  auto threads = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), "prog");
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    int seen = -1;
+    run_cli(static_cast<int>(argv.size()), argv.data(), info,
+            [&](const config&, const cli_options& o) { return seen = o.threads, 0; });
+    return seen;
+  };
+  CHECK(threads({"--threads", "2"}) == 2);
+  CHECK(threads({}) == 1);
+  CHECK(threads({"--set", "output.threads_hint=3"}) == 3);
+}

@@ -124,6 +124,35 @@ TEST_CASE("config: unknown key errors name the key, its source, and a near match
   CHECK(t.key() == "sample.width.x");
 }
 
+TEST_CASE("config: a renamed or retired key is an error naming its replacement") {
+  schema s = demo_schema();
+  s.rename("loading.rate", "rate.strain", "strain rate of the loading");
+  s.retire("loading.speed", "rate.strain");
+  CHECK(s.find("loading.rate") == nullptr);
+  REQUIRE(s.find("rate.strain") != nullptr);
+  CHECK(s.find("rate.strain")->unit == "1/s");  // type, default, unit and check stay
+  CHECK(s.keys().back().key == "rate.strain");  // beside the keys declared after it
+  for (const char* old : {"loading.rate", "loading.speed"}) {
+    const auto e = catch_config_error(
+        [&] { config::resolve(s, {.overrides = {std::string(old) + "=2.0"}}); });
+    CHECK(e.key() == old);
+    message_has(e, {"key '" + std::string(old) + "'", "--set", "replaced by 'rate.strain'"});
+  }
+  scratch_dir d;
+  spit(d / "old.toml", "[loading]\nrate = 2.0\n");
+  message_has(catch_config_error([&] { config::resolve(s, {.file = d / "old.toml"}); }),
+              {"'loading.rate'", "old.toml", "replaced by 'rate.strain'"});
+  // Shared code that reads the old name reads the new key.
+  const auto c = config::resolve(s, {.overrides = {"rate.strain=3.0"}});
+  CHECK(c.get<double>("loading.rate") == 3.0);
+  CHECK(c.origin("loading.rate") == "--set rate.strain=3.0");
+  CHECK(c.to_toml().find("[rate]\nstrain = 3.0") != std::string::npos);
+  CHECK_THROWS_AS(s.rename("no.such", "x.y", ""), std::invalid_argument);
+  CHECK_THROWS_AS(s.rename("sample.width", "sample.height", ""), std::invalid_argument);
+  CHECK(s.find("sample.width") != nullptr);  // a failed rename changes nothing
+  CHECK_THROWS_AS(s.retire("sample.width", "x.y"), std::invalid_argument);
+}
+
 TEST_CASE("config: wrong type errors name the key and the expected type") {
   scratch_dir d;
   struct bad_case {

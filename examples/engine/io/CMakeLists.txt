@@ -3,6 +3,7 @@
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)  # run_cli sets the thread count
 
 add_library(rptdem_engine_io STATIC
   src/checkpoint.cpp
@@ -20,7 +21,7 @@ target_compile_features(rptdem_engine_io PUBLIC cxx_std_20)
 # json appears in summary.hpp; toml++ and CLI11 stay inside the sources.
 target_link_libraries(rptdem_engine_io
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11)
+  PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11 OpenMP::OpenMP_CXX)
 # -Werror (and the sanitizers) for our own sources, whenever the project defines them.
 if(TARGET rptdem_project_options)
   target_link_libraries(rptdem_engine_io PRIVATE rptdem_project_options)

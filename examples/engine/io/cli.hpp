@@ -43,6 +43,8 @@ struct cli_info {
   std::string description{};                       ///< paragraph shown by --help
   std::filesystem::path default_out = "out";       ///< --out when not given
   const schema* keys = nullptr;                    ///< if set, --keys lists its keys and presets
+  /// If set, the integer key that gives the thread count when --threads is not given.
+  std::string threads_key{};
 };
 
 /// Outcome of parsing. When `should_exit` is true the program should print `message`
@@ -64,7 +66,8 @@ cli_result parse_cli(int argc, const char* const* argv, const cli_info& info = {
 
 /// A whole program's main: parses argv (printing --help, --keys or a usage error and
 /// returning its exit code), resolves the config of info.keys (required) from the options,
-/// runs body and returns its exit code; an exception from resolving or from body is printed
+/// sets the OpenMP thread count (--threads, else info.threads_key if set, else OpenMP's
+/// default; opt.threads is then the count set, or 0), runs body and returns its exit code; an exception from resolving or from body is printed
 /// as "PROGRAM: what" on stderr and gives exit code 1.
 int run_cli(int argc, const char* const* argv, const cli_info& info,
             const std::function<int(const config&, const cli_options&)>& body);

@@ -87,6 +87,20 @@ class schema {
   schema& real_array(std::string key, std::vector<double> def, std::string unit,
                      std::string description, value_check check = {});
 
+  /// Renames a declared key: a driver's own name for a key that a shared declaration made
+  /// (type, default, unit and check stay; `description` replaces the old one; it moves to the
+  /// end of the declaration order, beside the driver's own keys). Sources must
+  /// use the new name: the old one is an error naming it (retire()); config::get of the old
+  /// name reads the new key, so shared code that reads the old name serves the driver as is.
+  schema& rename(std::string_view old_key, std::string new_key, std::string description);
+  /// Records a key that no longer exists: a source that sets it is an error naming the key
+  /// that replaced it.
+  schema& retire(std::string old_key, std::string replacement);
+  /// The key that replaced a retired (or renamed) key, or nullptr.
+  const std::string* replacement(std::string_view old_key) const;
+  /// The key a renamed key is now called; any other key as given.
+  std::string_view current_name(std::string_view key) const;
+
   /// Registers a preset as TOML text (same syntax as a config file, without the
   /// `[preset.NAME]` header). The text is parsed and checked when the preset is applied.
   schema& add_preset(std::string name, std::string toml_text);
@@ -106,6 +120,8 @@ class schema {
  private:
   std::vector<key_spec> keys_;
   std::map<std::string, std::string, std::less<>> presets_;
+  std::map<std::string, std::string, std::less<>> replaced_;  ///< old key -> its replacement
+  std::map<std::string, std::string, std::less<>> renamed_;   ///< old key -> new (get())
 };
 
 /// Where the layers come from. Empty members are skipped.

@@ -20,6 +20,11 @@ namespace rptdem::io {
 /// Note: JSON has no NaN/inf; nlohmann writes them as null. Throws io_error.
 void write_summary(const std::filesystem::path& file, const nlohmann::json& j);
 
+/// A run's summary: `j` with the closing keys every driver writes (wall_time_s [s], threads,
+/// the resolved config as "config"), written to `file` (write_summary).
+void write_run_summary(const std::filesystem::path& file, nlohmann::json j, double wall_time_s,
+                       int threads, const config& cfg);
+
 /// Reads a JSON file back. io_error naming the file on a read or parse error.
 nlohmann::json read_summary(const std::filesystem::path& file);
 

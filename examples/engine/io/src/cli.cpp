@@ -1,6 +1,8 @@
 // The shared command line, parsed with CLI11; messages are returned, never printed.
 #include "io/cli.hpp"
 
+#include <omp.h>
+
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -85,7 +87,10 @@ int run_cli(int argc, const char* const* argv, const cli_info& info,
   }
   try {
     const config cfg = config::resolve(*info.keys, cl.options.sources());
-    return body(cfg, cl.options);
+    cli_options opt = cl.options;
+    if (opt.threads == 0 && !info.threads_key.empty()) opt.threads = cfg.get<int>(info.threads_key);
+    if (opt.threads > 0) omp_set_num_threads(opt.threads);
+    return body(cfg, opt);
   } catch (const std::exception& e) {
     std::cerr << info.program << ": " << e.what() << "\n";
     return 1;

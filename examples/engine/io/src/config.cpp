@@ -30,26 +30,19 @@ constexpr std::string_view reserved_table = "preset";
 
 value_type type_of(const value& v) { return static_cast<value_type>(v.index()); }
 
+// Other control characters as \uXXXX; "" leaves the character as it is.
+std::string toml_control_escape(unsigned char c) {
+  if (c >= 0x20 && c != 0x7f) return "";
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "\\u%04x", c);
+  return buf;
+}
+
 std::string toml_string_literal(std::string_view s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (c < 0x20 || c == 0x7f) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += static_cast<char>(c);
-        }
-    }
-  }
-  return out + "\"";
+  return "\"" +
+         escape_chars(s, {{'"', "\\\""}, {'\\', "\\\\"}, {'\n', "\\n"}, {'\t', "\\t"}, {'\r', "\\r"}},
+                      toml_control_escape) +
+         "\"";
 }
 
 // TOML needs a '.' or exponent to read a number back as a float.
@@ -268,6 +261,46 @@ schema& schema::real_array(std::string key, std::vector<double> def, std::string
               std::move(description), std::move(check)});
 }
 
+schema& schema::rename(std::string_view old_key, std::string new_key, std::string description) {
+  const auto it = std::find_if(keys_.begin(), keys_.end(),
+                               [&](const key_spec& k) { return k.key == old_key; });
+  if (it == keys_.end())
+    throw std::invalid_argument("rptdem config schema: cannot rename undeclared key '" +
+                                std::string(old_key) + "'");
+  const auto at = it - keys_.begin();
+  const key_spec old = *it;
+  keys_.erase(it);
+  key_spec spec = old;
+  spec.key = new_key;
+  spec.description = std::move(description);
+  try {
+    add(std::move(spec));  // checks the new name
+  } catch (...) {
+    keys_.insert(keys_.begin() + at, old);  // a failed rename leaves the schema as it was
+    throw;
+  }
+  renamed_[std::string(old_key)] = new_key;
+  return retire(std::string(old_key), std::move(new_key));
+}
+
+schema& schema::retire(std::string old_key, std::string replacement) {
+  if (find(old_key))
+    throw std::invalid_argument("rptdem config schema: key '" + old_key +
+                                "' cannot be retired, it is declared");
+  replaced_[std::move(old_key)] = std::move(replacement);
+  return *this;
+}
+
+const std::string* schema::replacement(std::string_view old_key) const {
+  const auto it = replaced_.find(old_key);
+  return it == replaced_.end() ? nullptr : &it->second;
+}
+
+std::string_view schema::current_name(std::string_view key) const {
+  const auto it = renamed_.find(key);
+  return it == renamed_.end() ? key : std::string_view(it->second);
+}
+
 schema& schema::add_preset(std::string name, std::string toml_text) {
   if (!valid_key_component(name))
     throw std::invalid_argument("rptdem config schema: preset name '" + name +
@@ -364,6 +397,8 @@ value convert(const toml::node& n, const key_spec& spec, std::string_view origin
 }  // namespace
 
 void config::unknown_key(std::string_view key, std::string_view origin) const {
+  if (const std::string* now = schema_.replacement(key))
+    fail(key, origin, "key " + quote(key) + from(origin) + " was replaced by " + quote(*now));
   std::string msg = "unknown key " + quote(key) + from(origin);
   const key_spec* best = nullptr;
   std::size_t best_d = std::numeric_limits<std::size_t>::max();
@@ -428,6 +463,18 @@ void for_each_leaf(const toml::table& t, const std::string& prefix, bool skip_pr
 
 }  // namespace
 
+namespace {
+
+std::string read_config_file(const fs::path& file, const std::string& origin) {
+  try {
+    return read_text_file(file);
+  } catch (const io_error&) {
+    fail("", origin, "cannot read config " + origin);
+  }
+}
+
+}  // namespace
+
 void config::apply_toml(std::string_view text, std::string_view origin) {
   const toml::table t = parse_toml(text, origin);
   for_each_leaf(t, "", true, origin, [&](const std::string& key, const toml::node& n) {
@@ -439,25 +486,13 @@ void config::apply_toml(std::string_view text, std::string_view origin) {
 
 void config::apply_file(const fs::path& file) {
   const std::string origin = "file " + quote(file.string());
-  std::string text;
-  try {
-    text = read_text_file(file);
-  } catch (const io_error&) {
-    fail("", origin, "cannot read config " + origin);
-  }
-  apply_toml(text, origin);
+  apply_toml(read_config_file(file, origin), origin);
 }
 
 void config::apply_preset(std::string_view name, const fs::path& file) {
   if (!file.empty()) {
     const std::string file_origin = "file " + quote(file.string());
-    std::string text;
-    try {
-      text = read_text_file(file);
-    } catch (const io_error&) {
-      fail("", file_origin, "cannot read config " + file_origin);
-    }
-    const toml::table t = parse_toml(text, file_origin);
+    const toml::table t = parse_toml(read_config_file(file, file_origin), file_origin);
     if (const auto* p = t["preset"][name].as_table()) {
       const std::string origin = "preset " + quote(name) + " in " + file_origin;
       for_each_leaf(*p, "", false, origin, [&](const std::string& key, const toml::node& n) {
@@ -513,7 +548,7 @@ void config::apply_override(std::string_view kv) {
 }
 
 const config::entry& config::at(std::string_view key) const {
-  const auto it = values_.find(key);
+  const auto it = values_.find(schema_.current_name(key));
   if (it == values_.end()) fail(key, "program", "get(): undeclared key " + quote(key));
   return it->second;
 }

@@ -1,6 +1,7 @@
 // Atomic text writes and exact double formatting shared by the writers.
 #include "io/files.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -45,6 +46,25 @@ std::string read_text_file(const fs::path& file) {
   ss << in.rdbuf();
   if (in.bad()) throw io_error("rptdem: error reading '" + file.string() + "'");
   return ss.str();
+}
+
+std::string escape_chars(std::string_view s,
+                         std::initializer_list<std::pair<char, std::string_view>> table,
+                         std::string (*other)(unsigned char)) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    const auto* hit = std::find_if(table.begin(), table.end(),
+                                   [c](const auto& e) { return e.first == c; });
+    if (hit != table.end()) {
+      out += hit->second;
+      continue;
+    }
+    const std::string o = other ? other(static_cast<unsigned char>(c)) : std::string();
+    if (o.empty()) out += c;
+    else out += o;
+  }
+  return out;
 }
 
 std::string format_double(double v) {

@@ -10,6 +10,14 @@ void write_summary(const std::filesystem::path& file, const nlohmann::json& j) {
   write_text_file(file, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
+void write_run_summary(const std::filesystem::path& file, nlohmann::json j, double wall_time_s,
+                       int threads, const config& cfg) {
+  j["wall_time_s"] = wall_time_s;
+  j["threads"] = threads;
+  j["config"] = to_json(cfg);
+  write_summary(file, j);
+}
+
 nlohmann::json read_summary(const std::filesystem::path& file) {
   const std::string text = read_text_file(file);
   try {

@@ -40,18 +40,7 @@ std::vector<double> to3(std::span<const double> v, int dim, std::string_view wha
 }
 
 std::string xml_escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
+  return escape_chars(s, {{'&', "&amp;"}, {'<', "&lt;"}, {'>', "&gt;"}, {'"', "&quot;"}, {'\'', "&apos;"}});
 }
 
 std::string xml_unescape(std::string_view s) {
@@ -189,23 +178,35 @@ void polydata::add(std::vector<vtk_array>& to, std::size_t count, vtk_array a) {
   to.push_back(std::move(a));
 }
 
+namespace {
+vtk_array scalar(std::string name, std::span<const double> v) {
+  return {std::move(name), 1, false, {v.begin(), v.end()}, {}};
+}
+vtk_array scalar(std::string name, std::span<const std::int64_t> v) {
+  return {std::move(name), 1, true, {}, {v.begin(), v.end()}};
+}
+vtk_array vector3(const std::string& name, std::span<const double> v, int dim) {
+  return {name, 3, false, to3(v, dim, name), {}};
+}
+}  // namespace
+
 void polydata::add_point_scalar(std::string name, std::span<const double> v) {
-  add(point_data_, n_points(), {std::move(name), 1, false, {v.begin(), v.end()}, {}});
-}
-void polydata::add_point_scalar(std::string name, std::span<const std::int64_t> v) {
-  add(point_data_, n_points(), {std::move(name), 1, true, {}, {v.begin(), v.end()}});
-}
-void polydata::add_point_vector(std::string name, std::span<const double> v, int dim) {
-  add(point_data_, n_points(), {name, 3, false, to3(v, dim, name), {}});
+  add(point_data_, n_points(), scalar(std::move(name), v));
 }
 void polydata::add_cell_scalar(std::string name, std::span<const double> v) {
-  add(cell_data_, n_cells(), {std::move(name), 1, false, {v.begin(), v.end()}, {}});
+  add(cell_data_, n_cells(), scalar(std::move(name), v));
+}
+void polydata::add_point_scalar(std::string name, std::span<const std::int64_t> v) {
+  add(point_data_, n_points(), scalar(std::move(name), v));
 }
 void polydata::add_cell_scalar(std::string name, std::span<const std::int64_t> v) {
-  add(cell_data_, n_cells(), {std::move(name), 1, true, {}, {v.begin(), v.end()}});
+  add(cell_data_, n_cells(), scalar(std::move(name), v));
+}
+void polydata::add_point_vector(std::string name, std::span<const double> v, int dim) {
+  add(point_data_, n_points(), vector3(name, v, dim));
 }
 void polydata::add_cell_vector(std::string name, std::span<const double> v, int dim) {
-  add(cell_data_, n_cells(), {name, 3, false, to3(v, dim, name), {}});
+  add(cell_data_, n_cells(), vector3(name, v, dim));
 }
 
 void write_vtp(const fs::path& file, const polydata& p, vtk_encoding enc) {
