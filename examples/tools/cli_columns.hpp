@@ -1,6 +1,6 @@
-// cli_columns.hpp: the history-column options shared by the tools' command lines
-// (rptdem_creep_signature, rptdem_history_mean), so that both name the columns alike, and
-// the check both make after parsing.
+// cli_columns.hpp: the history-column and hold-start options shared by the tools' command
+// lines (rptdem_creep_signature, rptdem_history_mean), so that both name them alike, and the
+// check both make after parsing.
 #pragma once
 
 #include "creep_signature/history.hpp"
@@ -26,6 +26,21 @@ inline void add_column_options(CLI::App& app, column_names& cols) {
   app.add_option("--stress-target", cols.stress_target, "servo target column of the stress");
   app.add_option("--unbalanced", cols.unbalanced,
                  "unbalanced-force ratio column R_u (for --static-ratio)");
+}
+
+/// --hold-tolerance and --static-ratio: where a stage's hold starts, the checker's one
+/// definition (creep_signature/analysis.hpp load_on_time(), settled_time()). `placed` says
+/// what the tool places there, `otherwise` where without --hold-tolerance.
+inline void add_hold_start_options(CLI::App& app, double& hold_tolerance, double& static_ratio,
+                                   const std::string& placed, const std::string& otherwise) {
+  app.add_option("--hold-tolerance", hold_tolerance,
+                 placed + " at the first row with |stress - target| <= this x |target| (needs "
+                 "--stress and --stress-target; 0: " + otherwise + ")")
+      ->capture_default_str();
+  app.add_option("--static-ratio", static_ratio,
+                 "then at the first row from there with the --unbalanced column <= this: "
+                 "settled under the load (0: at the load on)")
+      ->capture_default_str();
 }
 
 /// The first option given an empty value ("--static-ratio ''"), as "--name", or "" if none.

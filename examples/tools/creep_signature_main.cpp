@@ -2,12 +2,11 @@
 // physics.md 7.2 and prints the verdict as JSON. Exit codes: 0 every --require met (or none
 // given), 1 at least one not met, 2 bad usage or input. Documented in docs/creep_signature.md.
 #include "cli_columns.hpp"
+#include "tool_main.hpp"
 #include "creep_signature/analysis.hpp"
 #include "creep_signature/history.hpp"
 #include "creep_signature/report.hpp"
 #include "creep_signature/requirements.hpp"
-
-#include <rptdem/core/parameter_error.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -69,30 +68,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--ramp-fraction", opt.ramp_fraction, "loading ramp / T_k")
       ->capture_default_str();
-  app.add_option("--hold-tolerance", opt.hold_tolerance,
-                 "load on from the first row with |stress - target| <= this x |target| "
-                 "(needs --stress and --stress-target; 0: after --ramp-fraction)")
-      ->capture_default_str();
-  app.add_option("--static-ratio", opt.static_ratio,
-                 "the hold (creep strain) starts at the first row from the load on with the "
-                 "--unbalanced column <= this: settled under the load (0: at the load on)")
-      ->capture_default_str();
+  add_hold_start_options(app, opt.hold_tolerance, opt.static_ratio,
+                         "the load is on (the hold starts)", "after --ramp-fraction");
   app.add_option("--min-rows", opt.min_rows, "fewer rows: stage not analysed")
       ->capture_default_str();
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
-  if (const auto bad = option_with_empty_value(app); !bad.empty()) {
-    std::cerr << "rptdem_creep_signature: " << bad << " was given an empty value\n";
-    return 2;
-  }
-  if (single_stage) cols.stage.clear();
-
-  try {
+  return run_tool(app, argc, argv, "rptdem_creep_signature", [&] {
+    if (single_stage) cols.stage.clear();
     opt.validate();
     std::vector<requirement> reqs;
     for (const auto& r : require) reqs.push_back(parse_requirement(r));
@@ -109,11 +91,5 @@ int main(int argc, char** argv) {
     }
     if (!quiet) summary(std::cerr, a, results);
     return j["verdict"] == "pass" ? 0 : 1;
-  } catch (const input_error& e) {
-    std::cerr << "rptdem_creep_signature: " << e.what() << "\n";
-    return 2;
-  } catch (const rptdem::parameter_error& e) {
-    std::cerr << "rptdem_creep_signature: " << e.what() << "\n";
-    return 2;
-  }
+  });
 }

@@ -2,10 +2,9 @@
 // a history the creep-signature checker reads (creep_signature/ensemble.hpp,
 // docs/creep_signature.md "Ensemble mean"). Exit codes: 0 written, 2 bad usage or input.
 #include "cli_columns.hpp"
+#include "tool_main.hpp"
 #include "creep_signature/ensemble.hpp"
 #include "creep_signature/history.hpp"
-
-#include <rptdem/core/parameter_error.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -23,31 +22,15 @@ int main(int argc, char** argv) {
   std::string output;
   app.add_option("histories", files, "history CSVs (two or more)")->required();
   add_column_options(app, cols);
-  app.add_option("--hold-tolerance", opt.hold_tolerance,
-                 "align each run's stage at its first row with |stress - target| <= this x "
-                 "|target| (needs --stress and --stress-target; 0: at the stage's first row)")
-      ->capture_default_str();
-  app.add_option("--static-ratio", opt.static_ratio,
-                 "then at its first row from there with the --unbalanced column <= this "
-                 "(settled under the load; 0: at the load on)")
-      ->capture_default_str();
+  add_hold_start_options(app, opt.hold_tolerance, opt.static_ratio,
+                         "each run's stage is aligned where its load is on:", "at the stage's first row");
   app.add_option("--points", opt.uniform_points, "grid points per stage, evenly spaced in time")
       ->capture_default_str();
   app.add_option("--log-points", opt.geometric_points,
                  "further grid points per stage, evenly spaced in log time")
       ->capture_default_str();
   app.add_option("--output,-o", output, "output CSV (default: stdout)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
-  if (const auto bad = option_with_empty_value(app); !bad.empty()) {
-    std::cerr << "rptdem_history_mean: " << bad << " was given an empty value\n";
-    return 2;
-  }
-  try {
+  return run_tool(app, argc, argv, "rptdem_history_mean", [&] {
     std::vector<history> runs;
     for (const auto& f : files) runs.push_back(make_history(read_csv_file(f), cols));
     const ensemble_result m = ensemble_mean(runs, opt);
@@ -61,11 +44,5 @@ int main(int argc, char** argv) {
       write_ensemble_csv(f, m, cols, files);
     }
     return 0;
-  } catch (const input_error& e) {
-    std::cerr << "rptdem_history_mean: " << e.what() << "\n";
-    return 2;
-  } catch (const rptdem::parameter_error& e) {
-    std::cerr << "rptdem_history_mean: " << e.what() << "\n";
-    return 2;
-  }
+  });
 }
