@@ -6,6 +6,8 @@
 // cent of the hold, on a uniform resampling (rows are unevenly spaced).
 #pragma once
 
+#include "creep_signature/analysis.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -56,31 +58,47 @@ inline std::vector<sample_row> smoothed_rate(const std::vector<sample_row>& r, d
   return out;
 }
 
+/// The rows as the creep-signature checker's stage rows, from t_start on, with the stage
+/// stress `target` as the target column: where a hold starts is the checker's definition
+/// (creep_signature/analysis.hpp), one for the run's summary and for its check.
+inline rptdem::tools::stage_rows checker_rows(const std::vector<sample_row>& r, double t_start,
+                                              double target) {
+  rptdem::tools::stage_rows s;
+  for (const auto& p : r) {
+    if (p.t < t_start) continue;
+    s.time.push_back(p.t);
+    s.strain.push_back(p.strain);
+    s.stress.push_back(p.stress);
+    s.stress_target.push_back(target);
+    s.unbalanced.push_back(p.ru);
+  }
+  return s;
+}
+
 /// When the stage's load is on: the first row at or after t_start whose stress is within
-/// tol x |target| of the stage stress. A servo platen lags its ramp, so the end of the load
-/// step (t_ramp) can come before the stress is there (the rest of the loading would then
-/// count as creep), or after it (a little creep at the ramp's kappa would count as
-/// instantaneous). t_ramp when no row qualifies (no stress recorded, or never reached).
+/// tol x |target| of the stage stress (tools::load_on_time). A servo platen lags its ramp, so
+/// the end of the load step (t_ramp) can come before the stress is there (the rest of the
+/// loading would then count as creep), or after it (a little creep at the ramp's kappa would
+/// count as instantaneous). t_ramp when no row qualifies (no stress recorded, or never
+/// reached).
 inline double load_reached(const std::vector<sample_row>& r, double t_start, double t_ramp,
                            double target, double tol) {
-  for (const auto& p : r)
-    if (p.t >= t_start && std::fabs(p.stress - target) <= tol * std::fabs(target)) return p.t;
-  return t_ramp;
+  const double t = rptdem::tools::load_on_time(checker_rows(r, t_start, target), tol);
+  return std::isnan(t) ? t_ramp : t;
 }
 
 /// When the specimen has settled under the stage's load: the first row at or after t_load
-/// (load_reached()) and before t_end with R_u <= static_ratio. A load step of a few wave
-/// transits leaves the specimen out of equilibrium: it rings down (a strain overshoot), and
-/// the bonds the new load breaks break in a cascade over thousands of steps, at kappa_min,
-/// so in a negligible RPT time. That response is rate-independent: in a slow lab loading it
-/// is part of the instantaneous strain, so the creep strain starts here. NaN when
-/// static_ratio is 0 or no row qualifies (a stage that goes from its load step to failure).
+/// (load_reached()) and before t_end with R_u <= static_ratio (tools::settled_time). A load
+/// step of a few wave transits leaves the specimen out of equilibrium: it rings down (a
+/// strain overshoot), and the bonds the new load breaks break in a cascade over thousands of
+/// steps, at the hold's lowest kappa, so in a negligible RPT time. That response is
+/// rate-independent: in a slow lab loading it is part of the instantaneous strain, so the
+/// creep strain starts here. NaN when static_ratio is 0 or no row qualifies (a stage that
+/// goes from its load step to failure).
 inline double settled(const std::vector<sample_row>& r, double t_load, double t_end,
                       double static_ratio) {
-  if (!(static_ratio > 0.0)) return std::numeric_limits<double>::quiet_NaN();
-  for (const auto& p : r)
-    if (p.t >= t_load && p.t <= t_end && p.ru <= static_ratio) return p.t;
-  return std::numeric_limits<double>::quiet_NaN();
+  return rptdem::tools::settled_time(checker_rows(r, t_load, std::nan("")), t_load, t_end,
+                                     static_ratio);
 }
 
 /// Numbers of one stage from its rows: stage start t_start, hold start t_hold (settled(),

@@ -5,7 +5,7 @@ if(TARGET rptdem_ucmct AND TARGET rptdem_creep_signature)
   target_include_directories(rptdem_case_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/ucmct
                              ${PROJECT_SOURCE_DIR}/examples/engine)
   target_link_libraries(rptdem_case_tests PRIVATE nlohmann_json::nlohmann_json doctest::doctest
-                        rptdem_project_options)
+                        rptdem_creep_signature_lib rptdem_project_options)
   target_compile_definitions(rptdem_case_tests PRIVATE
     UCMCT_EXE="$<TARGET_FILE:rptdem_ucmct>"
     UCMCT_TOML="${PROJECT_SOURCE_DIR}/examples/ucmct/ucmct.toml"
@@ -19,7 +19,9 @@ if(TARGET rptdem_ucmct AND TARGET rptdem_creep_signature)
   # Creep stopped at checkpoints, restarted, compared byte for byte with an uninterrupted
   # run (a reduced quick run: about 80 s, two genesis runs, 2 cores).
   add_test(NAME ucmct_restart COMMAND rptdem_case_tests --test-suite=ucmct_restart)
-  set_tests_properties(ucmct_stage_stats PROPERTIES LABELS case TIMEOUT 60)
+  # Keys of an older configuration (the kappas before the [kappa] table) are named errors.
+  add_test(NAME ucmct_keys COMMAND rptdem_case_tests --test-suite=ucmct_keys)
+  set_tests_properties(ucmct_stage_stats ucmct_keys PROPERTIES LABELS case TIMEOUT 60)
   if(RPTDEM_SANITIZE)  # ASan + UBSan make the engine several times slower
     set_tests_properties(ucmct_quick ucmct_restart PROPERTIES LABELS case TIMEOUT 1200)
   else()

@@ -547,3 +547,25 @@ TEST_SUITE("ucmct_restart") {
     CHECK(read_bytes(part / "config.toml") == toml);
   }
 }
+
+TEST_SUITE("ucmct_keys") {
+  TEST_CASE("a kappa key of an older configuration is an error naming its replacement") {
+    const fs::path root = fs::path(CASE_OUT_DIR) / "ucmct_keys";
+    fs::create_directories(root);
+    const std::pair<const char*, const char*> renamed[] = {
+        {"sample.kappa", "kappa.genesis"}, {"short.kappa", "kappa.short_term"},
+        {"creep.ramp_kappa", "kappa.ramp"}, {"host.kappa", "kappa.hold_max"},
+        {"creep.kappa_min", "kappa.hold_min"}};
+    for (const auto& [old, now] : renamed) {
+      const fs::path err = root / (std::string(old) + ".txt");
+      const int rc = exit_code(run(std::string("\"") + UCMCT_EXE + "\" --config \"" + UCMCT_TOML +
+                                   "\" --preset quick --quiet --set " + old + "=10 --out \"" +
+                                   (root / "out").string() + "\" 2> \"" + err.string() + "\""));
+      CHECK(rc == 1);
+      const std::string msg = read_bytes(err);
+      INFO(msg);
+      CHECK(msg.find(std::string("'") + old + "'") != std::string::npos);
+      CHECK(msg.find(std::string("replaced by '") + now + "'") != std::string::npos);
+    }
+  }
+}
