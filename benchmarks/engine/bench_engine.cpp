@@ -77,10 +77,7 @@ std::unique_ptr<sim3<Kin>> packing_3d() {
   p.ks = 2.0 / 7.0 * 2e5;
   p.mu = 0.5;
   p.beta_n = 0.0286;  // gamma_n = 50 for m_eff of two d = 1 spheres (about 3 % critical)
-  if constexpr (requires { p.rpt.alpha; }) {
-    p.rpt = presets::slate();
-    p.rpt.time_scale = 1.0;
-  }
+  if constexpr (requires { p.rpt.alpha; }) p.rpt = presets::slate();
   s->wall_params = p;
   s->settings.local_damping = 0.0;
   s->settings.density = 1.0;

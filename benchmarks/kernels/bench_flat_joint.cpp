@@ -31,7 +31,7 @@ struct fj_fixture {
     p.coh = 60e6;
     p.phi_deg = 30.0;
     p.mu = 0.6;
-    p.rpt = rptdem::presets::slate(1e4);
+    p.rpt = rptdem::presets::slate();
     p.quad_points = Quad;
     p.validate();
     std::mt19937_64 gen(1);
@@ -49,6 +49,7 @@ struct fj_fixture {
       k.branch1 = -r * k.normal;
       k.branch2 = r * k.normal;
       k.dt = 1e-8;
+      k.kappa = 1e4;
       const double t = u01(gen);
       auto in = rptdem::default_install<D>(p, t < 0.8   ? rptdem::fj_interface::bonded
                                               : t < 0.95 ? rptdem::fj_interface::slit

@@ -53,7 +53,7 @@ typename Law::params params_of() {
     p.ks = 2e10;
     p.mu = 0.6;
   }
-  if constexpr (Law::kinetics::enabled) p.rpt = presets::slate(1e3);
+  if constexpr (Law::kinetics::enabled) p.rpt = presets::slate();
   return p;
 }
 
@@ -73,7 +73,9 @@ struct kin_source {
     b2.velocity = vec<2>(u(-0.1, 0.1), u(-0.1, 0.1));
     b1.spin = u(-5.0, 5.0);
     b2.spin = u(-5.0, 5.0);
-    return ball_ball<2>(b1, b2, 1e-6);
+    auto k = ball_ball<2>(b1, b2, 1e-6);
+    k.kappa = 1e3;
+    return k;
   }
 };
 

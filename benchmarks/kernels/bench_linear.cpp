@@ -24,7 +24,7 @@ struct lm_fixture {
     p.kn = 4e10;
     p.ks = 2e10;
     p.mu = 0.6;
-    if constexpr (K::enabled) p.rpt = rptdem::presets::slate(1e4);
+    if constexpr (K::enabled) p.rpt = rptdem::presets::slate();
     std::mt19937_64 gen(1);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     kin.resize(n_contacts);
@@ -39,6 +39,7 @@ struct lm_fixture {
       k.radius = 1e-3;
       k.length = 2e-3;
       k.dt = 1e-7;
+      k.kappa = 1e4;
     }
     state.resize(n_contacts);
     for (std::size_t i = 0; i < n_contacts; ++i) state[i] = law::initial(p, kin[i]);

@@ -13,7 +13,7 @@ int main() {
   p.kn = 4e10;                                    // [N/m]
   p.ks = 2e10;                                    // [N/m]
   p.mu = 0.6;                                     // [-] Coulomb bound
-  p.rpt = rptdem::presets::slate(/*kappa=*/1e3);  // one DEM second = 1e3 s of RPT time
+  p.rpt = rptdem::presets::slate();               // Table 1 slate set
   p.validate();                                   // throws rptdem::parameter_error
 
   const double N = 3.3e4, m = 0.5, T = m * N;     // [N] applied loads, m = T/N
@@ -21,12 +21,14 @@ int main() {
                        .spin = 0.0, .radius = 1e-3, .mass = 1e-2};
   const rptdem::wall_point<2> floor{};           // the wall y = 0 at rest
   const double dt = 2e-7, damping = 0.7;          // [s], PFC local damping
+  const double kappa = 1e3;                       // host RPT clock: 1 DEM s = 1e3 s RPT
 
   auto closest = [&] { return rptdem::wall_point<2>{{disc.position.x(), 0.0}, floor.velocity, 0.0}; };
   law::state s = law::initial(p, rptdem::ball_wall(disc, closest(), dt));
   const int steps = 200000;
   for (int i = 0; i < steps; ++i) {
-    const auto k = rptdem::ball_wall(disc, closest(), dt, i * dt);
+    auto k = rptdem::ball_wall(disc, closest(), dt, i * dt);
+    k.kappa = kappa;                                // dt_RPT = kappa dt for this step
     const law::result r = law::evaluate(p, s, k);  // pure: force, moments, next state
     s = r.next;                                     // the host commits
     // Piece 1 is the disc: it receives -force and moment1.
@@ -35,7 +37,7 @@ int main() {
     disc.velocity += dt * f / disc.mass;            // symplectic Euler; the disc slides
     disc.position += dt * disc.velocity;
   }
-  const double t_rpt = steps * dt * p.rpt.time_scale;
+  const double t_rpt = steps * dt * kappa;
   const double expected = p.rpt.alpha * std::sinh(p.rpt.beta * m) * t_rpt;
   std::printf("creep slip after %.3g s of RPT time: %.6g m (Eyring: %.6g m)\n", t_rpt,
               s.creep_slip, expected);

@@ -109,7 +109,7 @@ short_term_result short_term(sim_t s, engine::box<Dim> b, std::uint64_t bonds,
   const auto w0 = std::chrono::steady_clock::now();
   // The strength test runs RPT at DEM speed (kappa 1): it lasts under a second of lab time
   // and measures the strength without creep, not the hours a creep kappa would map it to.
-  s.settings.kappa = cfg.get<double>("short.kappa");
+  s.set_kappa(cfg.get<double>("short.kappa"));
   s.prepare();
   short_term_result r;
   r.ran = true;
@@ -355,7 +355,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     prog.update({.stage = "genesis", .step = 0});
     // Genesis is preparation: its RPT clock must not depend on the creep kappa, so that runs
     // differing only in host.kappa start from the same bonded sample (kappa convergence).
-    s.settings.kappa = cfg.get<double>("sample.kappa");
+    s.set_kappa(cfg.get<double>("sample.kappa"));
     gr = engine::radius_expansion(s, g, b);
     const auto in = engine::install_from(cfg);
     ir = engine::install_hybrid<1>(s, in);
@@ -364,7 +364,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     // The clocks of the tests start here: genesis is sample preparation, not lab time.
     s.t_mech = 0.0;
     s.t_rpt = 0.0;
-    s.settings.kappa = cfg.get<double>("host.kappa");
+    s.set_kappa(cfg.get<double>("host.kappa"));
     s.prepare();
     genesis_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     prog.message("genesis: " + std::to_string(gr.grains) + " grains, porosity " +
@@ -407,7 +407,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   add_columns(rec, b);
   rec.add("stress_target_Pa", [&target_now](const sim_t&) { return target_now; });
   rec.add("failed", [&failed](const sim_t&) { return failed ? 1.0 : 0.0; });
-  rec.add("kappa", [](const sim_t& x) { return x.settings.kappa; });
+  rec.add("kappa", [](const sim_t& x) { return x.kappa(); });
   if (opt.restart.empty()) {
     rec.open(out);
     rec.row(s);
@@ -464,7 +464,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     l.on_start = [&, tgt, k, kappa_ramp](sim_t& x) {
       target_now = tgt;
       stage_now = static_cast<int>(k);
-      x.settings.kappa = kappa_ramp;
+      x.set_kappa(kappa_ramp);
       x.prepare();
     };
     l.on_step = [&b](sim_t& x, double) { b.update_areas(x); };
@@ -479,7 +479,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     c.on_start = [&, stage_s, ext](sim_t& x) {
       // The hold continues at the ramp's kappa and the controller raises it as far as the
       // assembly stays quasi-static: the fastest creep of a stage is at its start.
-      x.settings.kappa = std::max(kappa_ramp, adapt.kappa_min);
+      x.set_kappa(std::max(kappa_ramp, adapt.kappa_min));
       x.prepare();
       servo = engine::servo_watch(fail_ratio, fail_share * stage_s * ext);
       watch = std::make_unique<engine::rate_watch>(0.02 * stage_s * ext / 3600.0, fail_rate,

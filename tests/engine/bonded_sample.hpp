@@ -35,7 +35,7 @@ inline void material(hyb2& s) {
   fj.g_install = 2e-5;
   fj.rpt = presets::slate();
   s.settings.density = 2500.0;
-  s.settings.kappa = 1e6;  // strong creep, so RPT paths run too
+  s.set_kappa(1e6);  // strong creep, so RPT paths run too
 }
 
 // A bonded sample after genesis and installation, built once (1 thread).

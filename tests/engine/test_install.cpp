@@ -16,7 +16,7 @@ void material(hyb2& s) {
   auto& fj = std::get<1>(s.params);
   fj.sigma_c = 2e6;
   fj.coh = 5e6;
-  s.settings.kappa = 1.0;
+  s.set_kappa(1.0);
 }
 engine::genesis_spec<2> small_box() {
   engine::genesis_spec<2> g;

@@ -127,6 +127,26 @@ engine::protocol<hyb2> hold(const held_sample& h, double lab_s) {
 }
 }  // namespace
 
+TEST_CASE("the simulation owns kappa: set_kappa rejects a negative or NaN value by name") {
+  hyb2 s;
+  CHECK(s.kappa() == 1.0);
+  s.set_kappa(0.0);  // a step without RPT is allowed
+  CHECK(s.kappa() == 0.0);
+  s.set_kappa(250.0);
+  CHECK(s.kappa() == 250.0);
+  for (double bad : {-1.0, std::nan("")}) {
+    try {
+      s.set_kappa(bad);
+      FAIL("set_kappa accepted " << bad);
+    } catch (const parameter_error& e) {
+      const std::string what = e.what();
+      CHECK(what.find("kappa") != std::string::npos);
+      CHECK(what.find(bad < 0.0 ? "-1" : "nan") != std::string::npos);
+    }
+  }
+  CHECK(s.kappa() == 250.0);  // unchanged by the rejected values
+}
+
 TEST_CASE("an adaptive hold follows its rule, and t_RPT advances by exactly kappa dt per step") {
   auto h = compressed();
   REQUIRE(h.target > 0.0);
@@ -154,18 +174,18 @@ TEST_CASE("an adaptive hold follows its rule, and t_RPT advances by exactly kapp
     if (k % a.every == 0) {
       const double mean = sum / static_cast<double>(n);
       const double expect = a.next(kappa_prev, mean);
-      if (h.s.settings.kappa != expect) ++rule_breaks;
+      if (h.s.kappa() != expect) ++rule_breaks;
       if (expect < kappa_prev) went_down = true;
       if (expect > kappa_prev) went_up = true;
       if (expect != kappa_prev) ++changes;
       sum = 0.0;
       n = 0;
     }
-    kappa_prev = h.s.settings.kappa;
+    kappa_prev = h.s.kappa();
     CHECK(kappa_prev >= a.kappa_min);
     CHECK(kappa_prev <= a.kappa_max);
   }
-  MESSAGE("steps " << k << ", kappa changes " << changes << ", final kappa " << h.s.settings.kappa);
+  MESSAGE("steps " << k << ", kappa changes " << changes << ", final kappa " << h.s.kappa());
   CHECK(rule_breaks == 0);
   CHECK(went_down);  // kappa = 1e6 is far from quasi-static on this sample
   CHECK(changes == pr.adapt_changes);
@@ -194,10 +214,10 @@ TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of t
       sum += h.s.unbalanced_ratio() / 1e-3;
       ++n;
     }
-    const double before = h.s.settings.kappa, dt = h.s.dt;
+    const double before = h.s.kappa(), dt = h.s.dt;
     pr.advance(h.s);
     ++k;
-    const double since = h.s.t_rpt - t0, kappa = h.s.settings.kappa;
+    const double since = h.s.t_rpt - t0, kappa = h.s.kappa();
     if (k % a.every == 0) {
       const double mean = sum / static_cast<double>(n);
       if (kappa != a.next(before, mean, since)) ++rule_breaks;
@@ -221,7 +241,7 @@ TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of t
       worst = std::max(worst, kappa * a.relax_time / (a.lag_fraction * since));
   }
   MESSAGE("steps " << k << ", capped decisions " << capped << " (" << capped_pairs
-                   << " in a row), final kappa " << h.s.settings.kappa);
+                   << " in a row), final kappa " << h.s.kappa());
   CHECK(rule_breaks == 0);
   CHECK(capped > 5);  // the cap binds on this sample
   CHECK(capped_pairs > 0);
@@ -254,7 +274,7 @@ TEST_CASE("a run restarted in the middle of an adaptation window matches the uni
         r.expect_end();
       }
       h.push_back(x.s.t_rpt);
-      h.push_back(x.s.settings.kappa);
+      h.push_back(x.s.kappa());
       h.push_back(x.b.stress(x.s, 3));
       h.push_back(x.s.energy.creep);
       h.push_back(pr.kappa_now);  // and the controller's window, so a lost sum shows at once
@@ -267,6 +287,53 @@ TEST_CASE("a run restarted in the middle of an adaptation window matches the uni
   REQUIRE(full.size() > 4 * at);
   CHECK(full.size() == resumed.size());
   CHECK(std::memcmp(full.data(), resumed.data(), full.size() * sizeof(double)) == 0);
+  std::filesystem::remove(file);
+}
+
+namespace {
+// Writes the layout of version 2, where kappa followed the simulation's record.
+template <class W>
+struct v2_saver : engine::detail::saver<W> {
+  template <class S>
+  void kappa(const S&) {}
+};
+}  // namespace
+
+TEST_CASE("checkpoint: version 2 (kappa after the record) loads; version 1 is refused") {
+  const auto file = std::filesystem::temp_directory_path() / "rptdem_kappa_v2.ckpt";
+  hyb2 s = compressed().s;
+  s.set_kappa(3.5e4);
+  {
+    io::checkpoint_writer w(engine::checkpoint_kind<hyb2>(), 2);
+    v2_saver<io::checkpoint_writer> a{{w}};
+    engine::detail::state_fields(s, a);
+    w.put(s.kappa());
+    w.commit(file);
+  }
+  hyb2 t = compressed().s;
+  {
+    io::checkpoint_reader r(file, engine::checkpoint_kind<hyb2>(), engine::checkpoint_version);
+    engine::load(t, r);
+    r.expect_end();
+  }
+  CHECK(t.kappa() == 3.5e4);
+  CHECK(t.t_rpt == s.t_rpt);
+  CHECK(t.step_count == s.step_count);
+  {
+    io::checkpoint_writer w(engine::checkpoint_kind<hyb2>(), 1);
+    v2_saver<io::checkpoint_writer> a{{w}};
+    engine::detail::state_fields(s, a);
+    w.commit(file);
+  }
+  io::checkpoint_reader r(file, engine::checkpoint_kind<hyb2>(), engine::checkpoint_version);
+  try {
+    engine::load(t, r);
+    FAIL("a version-1 checkpoint was loaded");
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    CHECK(what.find("version 1") != std::string::npos);
+    CHECK(what.find("kappa") != std::string::npos);
+  }
   std::filesystem::remove(file);
 }
 #endif

@@ -550,10 +550,11 @@ TEST_CASE_TEMPLATE("i/j swap gives equal and opposite force, exchanged moments",
   using traits = typename Law::traits;
   auto p = fjt::params<Law>();
   p.sigma_c = 3e6;  // weak enough that some elements break on the way
-  if constexpr (Law::kinetics::enabled) p.rpt = presets::slate(1e6);
+  if constexpr (Law::kinetics::enabled) p.rpt = presets::slate();
   std::mt19937_64 gen(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   auto k = fjt::kin<D>();
+  k.kappa = 1e6;  // strong creep
   vec<D> n;
   for (int d = 0; d < D; ++d) n[d] = u(gen);
   k.normal = n.normalized();

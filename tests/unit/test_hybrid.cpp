@@ -55,7 +55,7 @@ typename linear_model<D, K>::params lm_params(double mu) {
   p.ks = 2e10;
   p.mu = mu;
   if constexpr (K::enabled) {
-    p.rpt = presets::slate(1e3);  // kappa = 1e3 so relaxation is visible per step
+    p.rpt = presets::slate();  // with kappa = 1e3 in the kinematics, creep shows per step
   }
   return p;
 }
@@ -99,7 +99,7 @@ typename FJ::params fj_params() {
   p.coh = 4e7;
   p.phi_deg = 30.0;
   p.mu = 0.6;
-  p.rpt = presets::slate(1e3);
+  p.rpt = presets::slate();
   return p;
 }
 
@@ -144,7 +144,9 @@ struct kin_source {
     b2.velocity = random_vec(1.0);
     b1.spin = spin();
     b2.spin = spin();
-    return ball_ball<D>(b1, b2, 1e-6, u(0.0, 1.0));
+    auto k = ball_ball<D>(b1, b2, 1e-6, u(0.0, 1.0));
+    k.kappa = 1e3;  // RPT sped up so relaxation is visible per step
+    return k;
   }
 };
 

@@ -70,7 +70,7 @@ TEST_CASE("golden relaxation table of physics.md 1.6.4 to 1e-12") {
     CHECK(rel(c, r.c) < 1e-6);
     CHECK(rel(sinh_law::relax(*r.p, r.m0, c), r.m1) < 1e-12);
     // Through the policy: F_s = m0 F_n relaxes to m1 F_n.
-    const auto u = rpt<>::relax(*r.p, r.m0 * r.fn, r.fn, ks, r.dt);
+    const auto u = rpt<>::relax(*r.p, r.m0 * r.fn, r.fn, ks, r.dt, 1.0);
     CHECK(rel(u.m1, r.m1) < 1e-12);
     CHECK(rel(u.factor * r.m0, r.m1) < 1e-12);
   }
@@ -107,18 +107,35 @@ TEST_CASE("n small relaxation steps equal one big step") {
 }
 
 TEST_CASE("time-scale identity: (kappa, alpha) gives the history of (1, kappa alpha)") {
-  auto a = presets::slate(7200.0);
-  auto b = presets::slate(1.0);
-  b.alpha = a.alpha * 7200.0;
+  const double kappa = 7200.0;
+  const auto a = presets::slate();
+  auto b = presets::slate();
+  b.alpha = a.alpha * kappa;
   double fs_a = 0.55 * 3.3e4, fs_b = fs_a;
   for (int i = 0; i < 2000; ++i) {
     const double fn = 3.3e4 * (1.0 + 0.1 * std::sin(0.01 * i));
-    fs_a *= rpt<>::relax(a, fs_a, fn, 2e10, 1e-7).factor;
-    fs_b *= rpt<>::relax(b, fs_b, fn, 2e10, 1e-7).factor;
+    fs_a *= rpt<>::relax(a, fs_a, fn, 2e10, 1e-7, kappa).factor;
+    fs_b *= rpt<>::relax(b, fs_b, fn, 2e10, 1e-7, 1.0).factor;
     fs_a += 1.0;  // reloading between relaxations
     fs_b += 1.0;
   }
   CHECK(fs_a == fs_b);
+}
+
+TEST_CASE("kappa = 0 is a step without RPT: no relaxation, the stored friction coefficient") {
+  auto p = presets::slate();
+  const double fn = 3.3e4, ks = 2e10;
+  for (coupling v : {coupling::slip, coupling::rate_friction, coupling::friction_ratchet}) {
+    p.variant = v;
+    const auto u = rpt<>::relax(p, 0.9 * fn, fn, ks, 1.0, 0.0);
+    CHECK_FALSE(u.crept);
+    CHECK(u.factor == 1.0);
+    CHECK(u.creep_slip == 0.0);
+    CHECK(u.creep_energy == 0.0);
+    CHECK_FALSE(rpt<>::relax(p, 10.0, 0.0, ks, 1.0, 0.0).crept);  // even without normal load
+    CHECK(rpt<>::next_mu(p, 0.6, u) == 0.6);
+    CHECK(rpt<>::friction(p, 0.6, 1e-9, 1e-7, 0.0) == 0.6);
+  }
 }
 
 TEST_CASE("creep slip at fixed m equals alpha sinh(beta m) dt") {
@@ -128,7 +145,7 @@ TEST_CASE("creep slip at fixed m equals alpha sinh(beta m) dt") {
   const double ks = 2e10, fn = 3.3e4;
   for (double m : {0.1, 0.3, 0.5, 0.6, 0.9}) {
     const double dt = 1e-8 * fn / (p.beta * ks * p.alpha * std::cosh(p.beta * m));
-    const auto u = rpt<>::relax(p, m * fn, fn, ks, dt);
+    const auto u = rpt<>::relax(p, m * fn, fn, ks, dt, 1.0);
     const double expected = p.alpha * std::sinh(p.beta * m) * dt;
     CHECK(rel(u.creep_slip, expected) < 1e-6);
     // Creep energy is the work of the shear force on the creep slip, F_s ds.
@@ -138,11 +155,11 @@ TEST_CASE("creep slip at fixed m equals alpha sinh(beta m) dt") {
 
 TEST_CASE("zero load and symmetry: no shear means no slip; no normal force releases shear") {
   const auto p = presets::slate();
-  const auto none = rpt<>::relax(p, 0.0, 3.3e4, 2e10, 1.0);
+  const auto none = rpt<>::relax(p, 0.0, 3.3e4, 2e10, 1.0, 1.0);
   CHECK(none.creep_slip == 0.0);
   CHECK(none.factor == 1.0);
   CHECK_FALSE(none.crept);
-  const auto lost = rpt<>::relax(p, 10.0, 0.0, 2e10, 1.0);
+  const auto lost = rpt<>::relax(p, 10.0, 0.0, 2e10, 1.0, 1.0);
   CHECK(lost.factor == 0.0);
   CHECK(lost.creep_slip == doctest::Approx(10.0 / 2e10));
   // sinh law is odd: reversing m reverses the rate; inverse is odd too.
@@ -159,13 +176,13 @@ TEST_CASE("no NaN or infinity for extreme finite input") {
     for (double m : ms)
       for (double dt : dts) {
         const double fs = std::fmin(m * fn, 1e12);
-        const auto u = rpt<>::relax(p, fs, fn, 2e10, dt);
+        const auto u = rpt<>::relax(p, fs, fn, 2e10, dt, 1.0);
         CHECK(std::isfinite(u.factor));
         CHECK(std::isfinite(u.creep_slip));
         CHECK(std::isfinite(u.creep_energy));
         CHECK(u.factor >= 0.0);
         CHECK(u.factor <= 1.0);
-        const auto e = rpt<exp_law>::relax(p, fs, fn, 2e10, dt);
+        const auto e = rpt<exp_law>::relax(p, fs, fn, 2e10, dt, 1.0);
         CHECK(std::isfinite(e.factor));
         CHECK(e.factor >= 0.0);
         CHECK(e.factor <= 1.0);
@@ -208,13 +225,13 @@ TEST_CASE("coupling variants") {
   auto p = presets::slate();
   const double fn = 3.3e4, ks = 2e10;
   SUBCASE("slip keeps mu") {
-    const auto u = rpt<>::relax(p, 0.6 * fn, fn, ks, 1.0);
+    const auto u = rpt<>::relax(p, 0.6 * fn, fn, ks, 1.0, 1.0);
     CHECK(rpt<>::next_mu(p, 0.6, u) == 0.6);
-    CHECK(rpt<>::friction(p, 0.6, 1e-3, 1e-7) == 0.6);
+    CHECK(rpt<>::friction(p, 0.6, 1e-3, 1e-7, 1.0) == 0.6);
   }
   SUBCASE("friction ratchet lowers mu to m1 and never restores it") {
     p.variant = coupling::friction_ratchet;
-    const auto u = rpt<>::relax(p, 0.6 * fn, fn, ks, 1.0);
+    const auto u = rpt<>::relax(p, 0.6 * fn, fn, ks, 1.0, 1.0);
     const double mu = rpt<>::next_mu(p, 0.6, u);
     CHECK(mu == u.m1);
     CHECK(mu < 0.6);
@@ -224,7 +241,7 @@ TEST_CASE("coupling variants") {
     above.m1 = 0.59;
     CHECK(rpt<>::next_mu(p, mu, above) == mu);
     // ...one that ends below lowers it further (mu_c = min over the history of m1).
-    const auto later = rpt<>::relax(p, 0.01 * fn, fn, ks, 1e-9);
+    const auto later = rpt<>::relax(p, 0.01 * fn, fn, ks, 1e-9, 1.0);
     CHECK(rpt<>::next_mu(p, mu, later) == later.m1);
   }
   SUBCASE("rate friction: mu from the inverse law of the slip rate, within [floor, mu]") {
@@ -232,9 +249,9 @@ TEST_CASE("coupling variants") {
     p.mu_floor = 0.1;
     const double dt = 1e-7;
     const double rate = 1e-6;  // m/s in RPT time
-    CHECK(rpt<>::friction(p, 0.9, rate * dt, dt) == doctest::Approx(0.5320).epsilon(5e-4));
-    CHECK(rpt<>::friction(p, 0.9, 0.0, dt) == 0.1);
-    CHECK(rpt<>::friction(p, 0.4, rate * dt, dt) == 0.4);
-    CHECK_FALSE(rpt<>::relax(p, 0.5 * fn, fn, ks, 1.0).crept);
+    CHECK(rpt<>::friction(p, 0.9, rate * dt, dt, 1.0) == doctest::Approx(0.5320).epsilon(5e-4));
+    CHECK(rpt<>::friction(p, 0.9, 0.0, dt, 1.0) == 0.1);
+    CHECK(rpt<>::friction(p, 0.4, rate * dt, dt, 1.0) == 0.4);
+    CHECK_FALSE(rpt<>::relax(p, 0.5 * fn, fn, ks, 1.0, 1.0).crept);
   }
 }

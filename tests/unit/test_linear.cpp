@@ -415,3 +415,46 @@ TEST_CASE("no NaN or infinity: F_n = 1e-300, huge m, dt = 1e5 s") {
     }
   }
 }
+
+// kappa reaches the law through the kinematics (theory §1.6.5): (kappa, alpha) and
+// (1, kappa alpha) give the same history to round-off, and kappa = 0 is a step without RPT.
+TEST_CASE_TEMPLATE("the kinematics' kappa is the RPT clock of the step", V,
+                   std::integral_constant<int, 2>, std::integral_constant<int, 3>) {
+  constexpr int D = V::value;
+  using law = linear_model<D>;
+  const double kappa = 7200.0;
+  auto pa = lm_params<D>(0.6);
+  auto pb = pa;
+  pb.rpt.alpha = pa.rpt.alpha * kappa;
+  contact_kinematics<D> k;
+  k.normal = vec<D>::UnitX();
+  k.gap = -1e-6;  // F_n = kn 1e-6 = 4e4 N
+  k.radius = 1e-3;
+  k.length = 2e-3;
+  k.dt = 1e-7;
+  k.velocity = vec<D>::Zero();
+  k.velocity[1] = 1e-2;  // shear loading, at the Coulomb limit after 1,200 steps
+  auto ka = k, kb = k, k0 = k;
+  ka.kappa = kappa;
+  kb.kappa = 1.0;
+  k0.kappa = 0.0;
+  CHECK(ka.dt_rpt() == kappa * k.dt);
+  auto sa = law::initial(pa, k), sb = sa, s0 = sa;
+  double creep0 = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    const auto ra = law::evaluate(pa, sa, ka);
+    const auto rb = law::evaluate(pb, sb, kb);
+    const auto r0 = law::evaluate(pa, s0, k0);
+    CHECK(ra.force == rb.force);
+    CHECK(ra.energy.creep == rb.energy.creep);
+    CHECK_FALSE(has(r0.events, contact_event::crept));
+    creep0 += r0.energy.creep;
+    sa = ra.next;
+    sb = rb.next;
+    s0 = r0.next;
+  }
+  CHECK(sa.creep_slip > 0.0);  // the RPT steps crept ...
+  CHECK(sa.creep_slip == sb.creep_slip);
+  CHECK(s0.creep_slip == 0.0);  // ... the steps without RPT did not
+  CHECK(creep0 == 0.0);
+}

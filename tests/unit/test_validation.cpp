@@ -58,8 +58,6 @@ TEST_CASE("RPT parameters") {
   CHECK_NOTHROW(r.validate());
   expect_error([&] { auto x = r; x.alpha = 0; x.validate(); }, "rpt.alpha", "0", "m/s");
   expect_error([&] { auto x = r; x.beta = -1; x.validate(); }, "rpt.beta", "-1", "-");
-  expect_error([&] { auto x = r; x.time_scale = 0; x.validate(); }, "rpt.time_scale", "0", "-");
-  expect_error([&] { auto x = r; x.time_scale = not_a_number; x.validate(); }, "rpt.time_scale", "nan", "-");
   expect_error([&] { auto x = r; x.fn_min = -1; x.validate(); }, "rpt.fn_min", "-1", "N");
   expect_error([&] { auto x = r; x.m_cut = infinity; x.validate(); }, "rpt.m_cut", "inf", "-");
   expect_error([&] { auto x = r; x.mu_floor = -0.1; x.validate(); }, "rpt.mu_floor", "-0.1", "-");

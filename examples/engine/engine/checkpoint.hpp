@@ -17,8 +17,11 @@
 
 namespace rptdem::engine {
 
-inline constexpr std::uint32_t checkpoint_version = 2;  // 2: adaptive kappa state
-
+// 2: adaptive kappa state; 3: kappa, owned by the simulation, stored with its clocks.
+inline constexpr std::uint32_t checkpoint_version = 3;
+/// Oldest version load() accepts: version 1 did not store kappa, so a run restarted from it
+/// could not know the RPT time scale it was at.
+inline constexpr std::uint32_t checkpoint_min_version = 2;
 namespace detail {
 template <class T>
 std::vector<double> flat(const std::vector<T>& v) {
@@ -46,8 +49,9 @@ void unflat(const std::vector<double>& f, std::vector<T>& v) {
 }
 // The two directions of one field list (state_fields below): an archive adapter applies
 // `a(x)` to plain fields, `a.vecs(v)` to vectors of Eigen vectors (stored flat), `a.flag(b)`
-// to bools (one byte) and `a.count(n, what)` to a size the configuration fixes (written;
-// read back and checked). One list, so the writer and the reader cannot get out of step.
+// to bools (one byte), `a.count(n, what)` to a size the configuration fixes (written;
+// read back and checked) and `a.kappa(s)` to the simulation's RPT time scale (written with
+// the clocks since version 3). One list, so the writer and the reader cannot get out of step.
 template <class W>
 struct saver {
   W& w;
@@ -57,6 +61,8 @@ struct saver {
   void vecs(const std::vector<T>& v) { w.put(flat(v)); }
   void flag(bool b) { w.put(static_cast<std::uint8_t>(b ? 1 : 0)); }
   void count(std::size_t n, const char*) { w.put(static_cast<std::uint64_t>(n)); }
+  template <class S>
+  void kappa(const S& s) { w.put(s.kappa()); }
 };
 template <class R>
 struct loader {
@@ -74,6 +80,10 @@ struct loader {
     if (r.template get<std::uint64_t>() != n)
       throw std::runtime_error(std::string("engine checkpoint: ") + what +
                                " count differs from the configuration");
+  }
+  template <class S>
+  void kappa(S& s) {
+    if (r.version() >= 3) s.set_kappa(r.template get<double>());  // 2: after the record
   }
 };
 
@@ -96,7 +106,7 @@ void state_fields(S& s, A& a) {
     }
     a(g.contacts);
   }
-  a(s.step_count); a(s.t_mech); a(s.t_rpt); a(s.dt);
+  a(s.step_count); a(s.t_mech); a(s.t_rpt); a(s.dt); a.kappa(s);
   a(s.cracks_tension); a(s.cracks_shear); a(s.cracks); a(s.energy);
   a(s.sum_contact_force); a(s.active_contacts); a(s.rebuilds);
   a(s.contacts);
@@ -122,20 +132,20 @@ template <class Sim, class W>
 void save(const Sim& s, W& w) {
   detail::saver<W> a{w};
   detail::state_fields(s, a);
-  w.put(s.settings.kappa);  // dynamic once a stage adapts it (engine/kappa_adapt.hpp)
 }
 
+/// Restores s (kappa included) from r. Throws std::runtime_error for a version-1 archive,
+/// which did not store kappa.
 template <class Sim, class R>
 void load(Sim& s, R& r) {
+  if (r.version() < checkpoint_min_version)
+    throw std::runtime_error("engine checkpoint: version " + std::to_string(r.version()) +
+                             " does not store the RPT time scale kappa; cannot restart from it "
+                             "(versions " + std::to_string(checkpoint_min_version) + " to " +
+                             std::to_string(checkpoint_version) + " can)");
   detail::loader<R> a{r};
   detail::state_fields(s, a);
-  if (r.version() >= 2) {
-    const double kappa = r.template get<double>();
-    if (kappa != s.settings.kappa) {
-      s.settings.kappa = kappa;
-      s.prepare();  // pushes the restored kappa into the laws' RPT params
-    }
-  }
+  if (r.version() == 2) s.set_kappa(r.template get<double>());  // stored after the record
 }
 
 template <class Sim, class W>

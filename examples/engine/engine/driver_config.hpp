@@ -98,7 +98,7 @@ void configure_from(Sim& s, const io::config& c) {
   fj.rpt = rpt;
   s.settings.density = c.get<double>("sample.density");
   s.settings.density_scale = c.get<double>("host.density_scale");
-  s.settings.kappa = c.get<double>("host.kappa");
+  s.set_kappa(c.get<double>("host.kappa"));
   s.settings.lab_map = c.get<double>("host.lab_map");
   s.settings.local_damping = c.get<double>("host.damping");
   s.settings.dt_safety = c.get<double>("host.dt_safety");

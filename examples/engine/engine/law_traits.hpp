@@ -2,7 +2,7 @@
 // default so any rptdem::HybridMember works: translational and rotational stiffness for the
 // time step (physics.md 5.3), whether an unbroken contact must outlive the neighbour list
 // (bonded flat joints, physics.md 3.10), broken elements for crack events (5.5), bonded
-// element counts for the damage field, and the RPT time scale kappa (1.6.5).
+// element counts for the damage field.
 // These read only public members of the law's types, as a LAMMPS pair style could.
 #pragma once
 
@@ -78,11 +78,6 @@ struct law_traits {
   static double open_gap(const params& p) {
     if constexpr (skip_when_open) return p.gr;
     else return 0.0;
-  }
-
-  /// Sets kappa = dt_RPT / dt_DEM in the law's RPT parameters (if it has any).
-  static void set_time_scale(params& p, double kappa) {
-    if constexpr (requires { p.rpt.time_scale; }) p.rpt.time_scale = kappa;
   }
 };
 

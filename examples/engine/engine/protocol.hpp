@@ -62,7 +62,9 @@ class protocol {
   std::vector<double> ramp_from;   ///< servo targets at the stage start, per axis setting
   bool started = false;            ///< current stage's start actions done
   bool static_reached = false;
-  double kappa_now = 0.0;          ///< adaptive stages: the kappa in force (0 = not adapting)
+  /// Adaptive stages: the controller's last decision (0 = not adapting); the kappa in force
+  /// is the simulation's.
+  double kappa_now = 0.0;
   double adapt_sum = 0.0;          ///< adaptive stages: utilisation summed over the window
   std::uint64_t adapt_n = 0;       ///< adaptive stages: samples in the window
   std::uint64_t adapt_changes = 0; ///< adaptive stages: kappa changes in the current stage
@@ -132,18 +134,16 @@ class protocol {
     adapt_changes = 0;
     if (st.adapt.enabled()) {
       st.adapt.validate();
-      kappa_now = st.adapt.start(s.settings.kappa);
+      kappa_now = st.adapt.start(s.kappa());
     }
     started = true;
   }
 
   void set_kappa(Sim& s) const {
-    if (s.settings.kappa == kappa_now) return;
-    s.settings.kappa = kappa_now;
-    s.prepare();
+    if (s.kappa() != kappa_now) s.set_kappa(kappa_now);
   }
 
-  // Also re-applies the adapted kappa after a restart (settings come from the config).
+  // Also re-applies the controller's kappa should a host action have changed it.
   void adapt_before(Sim& s, const stage<Sim>& st) {
     set_kappa(s);
     if (stage_step % st.adapt.sample_every == 0) {

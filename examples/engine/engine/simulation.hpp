@@ -41,7 +41,6 @@ struct host_settings {
   double skin = 0.0;            ///< Verlet skin [m]; 0 = 0.3 * smallest radius at first build
   double density = 2700.0;      ///< grain density [kg/m^3]
   double density_scale = 1.0;   ///< mass scaling for quasi-static runs [-] (5.3)
-  double kappa = 1.0;           ///< RPT time scale dt_RPT / dt_DEM [-] (1.6.5)
   double lab_map = 1.0;         ///< calibrated t_lab / t_RPT [-] (1.6.8)
   vec<Dim> gravity = vec<Dim>::Zero();  ///< [m/s^2]
 
@@ -52,7 +51,6 @@ struct host_settings {
     check::non_negative("host.skin", skin, "m");
     check::positive("host.density", density, "kg/m^3");
     check::positive("host.density_scale", density_scale, "-");
-    check::positive("host.kappa", kappa, "-");
     check::positive("host.lab_map", lab_map, "-");
   }
 };
@@ -128,23 +126,19 @@ class simulation {
   /// Bonds broken so far, both modes (the crack count of the outputs).
   std::uint64_t broken_bonds() const { return cracks_tension + cracks_shear; }
 
-  /// The RPT time scale kappa = dt_RPT / dt_DEM in force [-] (1.6.5).
-  double kappa() const { return settings.kappa; }
-  /// Sets kappa for the following steps (validated with the rest of the settings).
+  /// The RPT time scale kappa = dt_RPT / dt_DEM in force [-] (theory §1.6.5). The
+  /// simulation owns the RPT clock: every kinematics it builds carries this kappa.
+  double kappa() const { return kappa_; }
+  /// Sets kappa for the following steps; throws parameter_error unless kappa >= 0
+  /// (0: the steps run without RPT).
   void set_kappa(double k) {
-    if (k == settings.kappa) return;
-    settings.kappa = k;
-    prepare();
+    check::non_negative("kappa", k, "-");
+    kappa_ = k;
   }
 
-  /// Validates settings and law params and pushes kappa into every law's RPT params.
+  /// Validates settings and law params.
   void prepare() {
     settings.validate();
-    model::for_each_law([&](auto I) {
-      law_traits<typename model::template law<decltype(I)::value>>::set_time_scale(
-          std::get<decltype(I)::value>(params), settings.kappa);
-    });
-    law_traits<wall_law>::set_time_scale(wall_params, settings.kappa);
     model::validate(params);
     wall_params.validate();
   }
@@ -253,7 +247,7 @@ class simulation {
     if (skin_used_up()) rebuild();
 
     t_mech += h;
-    t_rpt += settings.kappa * h;
+    t_rpt += kappa_ * h;
 
     // 4-6. contact forces, sums, damping, second half kick.
     compute_forces();
@@ -355,7 +349,9 @@ class simulation {
   kin_t pair_kin(std::uint32_t i, std::uint32_t j, std::uint8_t image) const {
     ball<Dim> b1{P.x[i], P.v[i], P.w[i], P.r[i], P.mass[i]};
     ball<Dim> b2{vec_t(P.x[j] + shift_of(image)), P.v[j], P.w[j], P.r[j], P.mass[j]};
-    return ball_ball<Dim>(b1, b2, dt, t_mech);
+    kin_t kin = ball_ball<Dim>(b1, b2, dt, t_mech);
+    kin.kappa = kappa_;
+    return kin;
   }
 
   /// Time step from the stiffness criterion of physics.md 5.3, over the contacts that can
@@ -503,6 +499,8 @@ class simulation {
   std::vector<vec_t> shifts_;  ///< periodic image shifts (derived from dom at rebuild)
 
  private:
+  double kappa_ = 1.0;  ///< RPT time scale dt_RPT / dt in force [-] (theory §1.6.5)
+
   static double sgn(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
   contact_handle move_state(contact_handle h, typename model::pools& to) const {
@@ -614,6 +612,7 @@ class simulation {
     kin.length = P.r[i];
     kin.mass = P.mass[i];
     kin.dt = dt;
+    kin.kappa = kappa_;
     kin.time = t_mech;
     return kin;
   }
@@ -709,7 +708,8 @@ class simulation {
         }
         ball<Dim> b1{P.x[k.i], P.v[k.i], P.w[k.i], P.r[k.i], P.mass[k.i]};
         ball<Dim> b2{xj, P.v[k.j], P.w[k.j], P.r[k.j], P.mass[k.j]};
-        const kin_t kin = ball_ball<Dim>(b1, b2, dt, t_mech);
+        kin_t kin = ball_ball<Dim>(b1, b2, dt, t_mech);
+        kin.kappa = kappa_;
         model::dispatch(k.h.model, [&](auto I) {
           constexpr std::size_t L = decltype(I)::value;
           using law = typename model::template law<L>;

@@ -305,7 +305,7 @@ struct flat_joint_model {
         en.residual = false;
         en.sliding = false;
       } else {  // 3.7: Coulomb, then RPT
-        const double mu = Kinetics::friction(p.rpt, es.mu_c, du_mag, dt);
+        const double mu = Kinetics::friction(p.rpt, es.mu_c, du_mag, dt, k.kappa);
         const double fmax = mu * res.fn + (es.residual ? ae * p.coh_res : 0.0);
         const double ft = fj::norm2(f1, f2);
         en.sliding = ft > fmax;
@@ -318,7 +318,7 @@ struct flat_joint_model {
           if (!es.sliding) r.events |= contact_event::slip_onset;
         }
         if (by_element) {
-          const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(f1, f2), res.fn, kse, dt);
+          const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(f1, f2), res.fn, kse, dt, k.kappa);
           if (rel.crept) {
             f1 *= rel.factor;
             f2 *= rel.factor;
@@ -360,7 +360,7 @@ struct flat_joint_model {
         s2 += fs_component(en, 1);
       }
       if (any) {
-        const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(s1, s2), fn_u, ks_u, dt);
+        const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(s1, s2), fn_u, ks_u, dt, k.kappa);
         if (rel.crept) {
           const double f = rel.factor;
           for (int e = 0; e < elements; ++e) {

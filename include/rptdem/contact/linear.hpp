@@ -165,7 +165,7 @@ struct linear_model {
     fs -= ks * dus;
 
     // Coulomb limit with the kinetics' coefficient for this step.
-    const double mu = Kinetics::friction(p.rpt, s.mu_c, dus.norm(), dt);
+    const double mu = Kinetics::friction(p.rpt, s.mu_c, dus.norm(), dt, k.kappa);
     const double fmax = mu * fn;
     const double fs_trial = fs.norm();
     bool sliding = false;
@@ -178,7 +178,7 @@ struct linear_model {
     }
 
     // RPT on the spring shear force after the cap (dashpots excluded from m).
-    const unit_relaxation rel = Kinetics::relax(p.rpt, fs.norm(), fn, ks, dt);
+    const unit_relaxation rel = Kinetics::relax(p.rpt, fs.norm(), fn, ks, dt, k.kappa);
     if (rel.crept) {
       fs *= rel.factor;
       r.energy.creep = rel.creep_energy;

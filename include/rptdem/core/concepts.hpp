@@ -25,8 +25,8 @@ concept RateLaw = requires(const rpt_params& p, double x) {
 template <class K>
 concept Kinetics = requires(const typename K::params& p, double x) {
   { K::enabled } -> std::convertible_to<bool>;
-  { K::friction(p, x, x, x) } -> std::convertible_to<double>;
-  K::relax(p, x, x, x, x);
+  { K::friction(p, x, x, x, x) } -> std::convertible_to<double>;
+  K::relax(p, x, x, x, x, x);
   p.validate();
 };
 

@@ -24,7 +24,13 @@ struct contact_kinematics {
   double length = 0.0;                  ///< L for the deformability method: R1+R2 or R1 [m]
   double mass = 0.0;                    ///< effective mass m1 m2/(m1+m2), or m1 at a wall [kg]
   double dt = 0.0;                      ///< mechanical time step [s]
+  double kappa = 1.0; ///< RPT time scale dt_RPT / dt for this step [-]; 0: no RPT this step
   double time = 0.0;                    ///< host clock, copied into events [s]
+
+  /// RPT time of this step, kappa dt [s] (theory §1.6.5). The host owns the RPT clock: it
+  /// sets kappa >= 0 every step (laws take that as a precondition). Sub-cycling RPT every
+  /// N-th step is kappa N on those steps and 0 on the others.
+  double dt_rpt() const { return kappa * dt; }
 };
 
 /// The same contact seen with pieces 1 and 2 exchanged (the i/j swap rule).

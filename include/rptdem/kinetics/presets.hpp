@@ -15,9 +15,7 @@ inline eyring_params slate_eyring() { return {100e3, 293.0, 3e-10, 1e9}; }
 /// n1 1e9 /N. alpha = 1.68312e-27 m/s, beta = 34.59925.
 inline eyring_params pseudo_rock_eyring() { return {170e3, 293.0, 2.8e-10, 1e9}; }
 
-inline rpt_params slate(double time_scale = 1.0) { return make_rpt(slate_eyring(), time_scale); }
-inline rpt_params pseudo_rock(double time_scale = 1.0) {
-  return make_rpt(pseudo_rock_eyring(), time_scale);
-}
+inline rpt_params slate() { return make_rpt(slate_eyring()); }
+inline rpt_params pseudo_rock() { return make_rpt(pseudo_rock_eyring()); }
 
 }  // namespace rptdem::presets

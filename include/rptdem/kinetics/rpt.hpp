@@ -1,8 +1,10 @@
 // rptdem/kinetics/rpt.hpp: RPT as a kinetics policy of a frictional unit (an LM contact or
 // an unbonded flat-joint element). A law calls, each step,
-//   mu = K::friction(p, mu_state, |du_s|, dt)   before its Coulomb cap,
-//   r  = K::relax(p, |F_s|, F_n, k_s, dt)      after it (F_s *= r.factor),
-//   mu_state = K::next_mu(p, mu_state, r)      to keep the ratchet of variant C.
+//   mu = K::friction(p, mu_state, |du_s|, dt, kappa)   before its Coulomb cap,
+//   r  = K::relax(p, |F_s|, F_n, k_s, dt, kappa)      after it (F_s *= r.factor),
+//   mu_state = K::next_mu(p, mu_state, r)              to keep the ratchet of variant C.
+// kappa = dt_RPT / dt is the host's RPT clock for this step (contact_kinematics::kappa,
+// theory §1.6.5); precondition kappa >= 0 (the host validates it); 0 means no RPT this step.
 // no_rpt is the same interface doing nothing, for laws run without creep.
 #pragma once
 
@@ -30,10 +32,12 @@ struct rpt {
 
   /// Coulomb coefficient for this step. Variant B replaces mu by the inverse rate law of the
   /// measured slip rate (in RPT time), kept within [mu_floor, mu]; A and C use the stored
-  /// coefficient (mu, or the ratchet of C).
-  static double friction(const params& p, double mu_state, double shear_increment, double dt) {
-    if (p.variant != coupling::rate_friction) return mu_state;
-    const double dt_rpt = p.time_scale * dt;
+  /// coefficient (mu, or the ratchet of C). With kappa = 0 (no RPT this step) B keeps the
+  /// stored coefficient too.
+  static double friction(const params& p, double mu_state, double shear_increment, double dt,
+                         double kappa) {
+    if (p.variant != coupling::rate_friction || kappa == 0.0) return mu_state;
+    const double dt_rpt = kappa * dt;
     const double rate = dt_rpt > 0.0 ? shear_increment / dt_rpt : 0.0;
     double mu = RateLaw::inverse(p, rate);
     if (mu < p.mu_floor) mu = p.mu_floor;
@@ -41,10 +45,12 @@ struct rpt {
   }
 
   /// Exact relaxation of a unit with shear force magnitude fs [N], normal force fn [N] and
-  /// shear stiffness ks [N/m] over dt_RPT = kappa dt. Variant B relaxes nothing here.
-  static unit_relaxation relax(const params& p, double fs, double fn, double ks, double dt) {
+  /// shear stiffness ks [N/m] over dt_RPT = kappa dt. Variant B relaxes nothing here, nor
+  /// does any variant with kappa = 0 (no RPT this step).
+  static unit_relaxation relax(const params& p, double fs, double fn, double ks, double dt,
+                               double kappa) {
     unit_relaxation r;
-    if (!(fs > 0.0) || p.variant == coupling::rate_friction) return r;
+    if (!(fs > 0.0) || p.variant == coupling::rate_friction || kappa == 0.0) return r;
     if (!(fn > p.fn_min)) {  // no normal load: the C -> infinity limit, all shear is released
       r.factor = 0.0;
       r.creep_slip = fs / ks;
@@ -53,7 +59,7 @@ struct rpt {
       return r;
     }
     const double m0 = fs / fn;
-    const double c = p.beta * ks * (p.alpha * p.time_scale) * dt / fn;
+    const double c = p.beta * ks * (p.alpha * kappa) * dt / fn;
     const relax_step st = RateLaw::step(p, m0, c);
     const double m1 = st.m1;
     r.m1 = m1;
@@ -80,8 +86,12 @@ struct no_rpt {
     void validate() const {}
   };
   static constexpr bool enabled = false;
-  static double friction(const params&, double mu_state, double, double) { return mu_state; }
-  static unit_relaxation relax(const params&, double, double, double, double) { return {}; }
+  static double friction(const params&, double mu_state, double, double, double) {
+    return mu_state;
+  }
+  static unit_relaxation relax(const params&, double, double, double, double, double) {
+    return {};
+  }
   static double next_mu(const params&, double mu_state, const unit_relaxation&) {
     return mu_state;
   }

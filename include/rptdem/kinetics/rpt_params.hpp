@@ -20,7 +20,6 @@ struct rpt_params {
   double alpha = 0.0;        ///< rate scale alpha [m/s]
   double beta = 0.0;         ///< force-ratio sensitivity beta [-]
   coupling variant = coupling::slip;
-  double time_scale = 1.0;   ///< kappa = dt_RPT / dt_DEM [-] (physics.md 1.6.5)
   double fn_min = 0.0;       ///< below this normal force a unit holds no shear [N]
   double m_cut = -1.0;       ///< exp law only: no creep below this ratio [-]; < 0 means 3/beta
   double mu_floor = 0.0;     ///< rate_friction only: lowest Coulomb coefficient [-]
@@ -32,7 +31,6 @@ struct rpt_params {
     check::positive("rpt.alpha", alpha, "m/s");
     check::positive("rpt.beta", beta, "-");
     check::enumerator("rpt.variant", variant, coupling_count);
-    check::positive("rpt.time_scale", time_scale, "-");
     check::non_negative("rpt.fn_min", fn_min, "N");
     check::finite("rpt.m_cut", m_cut, "-");
     check::non_negative("rpt.mu_floor", mu_floor, "-");
@@ -40,12 +38,12 @@ struct rpt_params {
 };
 
 /// RPT parameters from Eyring's parameters (validated), with the other fields defaulted.
-inline rpt_params make_rpt(const eyring_params& e, double time_scale = 1.0) {
+/// The time scale kappa is not a parameter: the host sets it per step in the kinematics.
+inline rpt_params make_rpt(const eyring_params& e) {
   e.validate();
   rpt_params p;
   p.alpha = e.alpha();
   p.beta = e.beta();
-  p.time_scale = time_scale;
   p.validate();
   return p;
 }

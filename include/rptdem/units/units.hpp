@@ -39,10 +39,9 @@ inline eyring_params eyring(molar_energy activation_energy, temperature t, lengt
   return e;
 }
 
-/// RPT parameters with an explicit time scale kappa = t_RPT / t_DEM.
-inline rpt_params rpt(const eyring_params& e, dimensionless time_scale = 1.0 * si::si_dimensionless) {
-  return make_rpt(e, time_scale.value());
-}
+/// RPT parameters from Eyring's parameters (the time scale kappa is the host's, set per step
+/// in contact_kinematics::kappa).
+inline rpt_params rpt(const eyring_params& e) { return make_rpt(e); }
 
 /// Linear-model parameters from stiffnesses and a friction coefficient; set `rpt`, then
 /// call validate().
