@@ -88,7 +88,7 @@ TEST_CASE("pair-hash draw: realised LM fraction within 3 sigma of the binomial")
     for (std::uint64_t seed : {0ULL, 1ULL, 42ULL, 0x8000000000000005ULL}) {
       const pair_hash_assignment a({p, seed});
       std::size_t lm = 0;
-      for (const auto& q : pairs) lm += a.assign(q.i, q.j) == lm_model_id ? 1 : 0;
+      for (const auto& q : pairs) lm += a.assign(q.i, q.j) == default_model_id ? 1 : 0;
       CAPTURE(p);
       CAPTURE(seed);
       CHECK(std::fabs(static_cast<double>(lm) - n * p) <= 3.0 * sigma_binomial(n, p));
@@ -100,8 +100,8 @@ TEST_CASE("pair-hash draw: fraction 0 gives no LM, fraction 1 only LM") {
   const auto pairs = packing_pairs();
   const pair_hash_assignment none({0.0, 9}), all({1.0, 9});
   for (const auto& q : pairs) {
-    REQUIRE(none.assign(q.i, q.j) == bonded_model_id);
-    REQUIRE(all.assign(q.i, q.j) == lm_model_id);
+    REQUIRE(none.assign(q.i, q.j) == alternate_model_id);
+    REQUIRE(all.assign(q.i, q.j) == default_model_id);
   }
 }
 
@@ -128,7 +128,7 @@ TEST_CASE("pair-hash draw: uniform variates, uncorrelated between neighbours and
   std::size_t both = 0;
   const std::uint64_t m = 100000;
   for (std::uint64_t i = 0; i < m; ++i) {
-    both += (a.assign(i, i + 1) == lm_model_id && a.assign(i + 1, i + 2) == lm_model_id) ? 1 : 0;
+    both += (a.assign(i, i + 1) == default_model_id && a.assign(i + 1, i + 2) == default_model_id) ? 1 : 0;
   }
   const double md = static_cast<double>(m);
   CHECK(std::fabs(static_cast<double>(both) - md * 0.09) <= 3.0 * sigma_binomial(md, 0.09));
@@ -155,17 +155,17 @@ TEST_CASE("pair-hash draw: identical for any contact order, swapped (i, j) and s
 TEST_CASE("contacts created after genesis get model id 0 (the LM slot)") {
   CHECK(pair_hash_assignment::new_contact_model() == 0);
   CHECK(exact_fraction_assignment::new_contact_model() == 0);
-  CHECK(lm_model_id == 0);
+  CHECK(default_model_id == 0);
 }
 
-TEST_CASE("lm_fraction outside [0, 1] is a parameter_error naming lm_fraction") {
+TEST_CASE("fraction outside [0, 1] is a parameter_error naming fraction") {
   for (double bad : {-0.01, 1.01, std::nan(""), static_cast<double>(INFINITY)}) {
     CAPTURE(bad);
     try {
       pair_hash_assignment a({bad, 0});
       FAIL("no throw");
     } catch (const parameter_error& e) {
-      CHECK(e.name() == "lm_fraction");
+      CHECK(e.name() == "fraction");
     }
     CHECK_THROWS_AS(exact_fraction_assignment({bad, 0}), parameter_error);
   }
@@ -222,8 +222,8 @@ TEST_CASE("exact fraction: exactly round(p N) pairs get the LM") {
       const exact_fraction_assignment a({p, 17});
       const auto ids = a.assign(pairs);
       REQUIRE(ids.size() == n);
-      const auto lm = static_cast<std::size_t>(std::count(ids.begin(), ids.end(), lm_model_id));
-      const auto fj = static_cast<std::size_t>(std::count(ids.begin(), ids.end(), bonded_model_id));
+      const auto lm = static_cast<std::size_t>(std::count(ids.begin(), ids.end(), default_model_id));
+      const auto fj = static_cast<std::size_t>(std::count(ids.begin(), ids.end(), alternate_model_id));
       CAPTURE(n);
       CAPTURE(p);
       CHECK(lm + fj == n);
@@ -231,7 +231,7 @@ TEST_CASE("exact fraction: exactly round(p N) pairs get the LM") {
     }
   }
   // Halves round away from zero: 0.5 * 7 = 3.5 -> 4.
-  CHECK(exact_fraction_assignment({0.5, 0}).lm_count(7) == 4);
+  CHECK(exact_fraction_assignment({0.5, 0}).default_count(7) == 4);
 }
 
 TEST_CASE("exact fraction: independent of candidate order and of (i, j) orientation") {
@@ -254,8 +254,8 @@ TEST_CASE("exact fraction: independent of candidate order and of (i, j) orientat
   }
   // A different seed chooses a different set (same size).
   const auto ids3 = exact_fraction_assignment({0.1, 100}).assign(pairs);
-  CHECK(std::count(ids3.begin(), ids3.end(), lm_model_id) ==
-        std::count(ids.begin(), ids.end(), lm_model_id));
+  CHECK(std::count(ids3.begin(), ids3.end(), default_model_id) ==
+        std::count(ids.begin(), ids.end(), default_model_id));
   std::size_t differ = 0;
   for (std::size_t c = 0; c < ids.size(); ++c) differ += ids[c] != ids3[c] ? 1 : 0;
   // Two independent k-subsets of N differ on 2 (k - X) pairs, X hypergeometric with mean
@@ -275,7 +275,7 @@ TEST_CASE("exact fraction: every pair is equally likely to be an LM across seeds
   std::array<int, 10> lm{};
   for (int s = 0; s < seeds; ++s) {
     const auto ids = exact_fraction_assignment({0.3, static_cast<std::uint64_t>(s)}).assign(pairs);
-    for (std::size_t c = 0; c < 10; ++c) lm[c] += ids[c] == lm_model_id ? 1 : 0;
+    for (std::size_t c = 0; c < 10; ++c) lm[c] += ids[c] == default_model_id ? 1 : 0;
   }
   for (int h : lm) CHECK(std::fabs(h - 0.3 * seeds) <= 4.0 * sigma_binomial(seeds, 0.3));
 }

@@ -471,4 +471,33 @@ struct flat_joint_model {
   }
 };
 
+/// The host contract of the flat joint: bonded elements break by mode, and an installed
+/// contact lives beyond the neighbour list until the law declares it deletable (theory §3.10).
+template <int Dim, int Nr, int Nalpha, class Kinetics>
+struct host_traits<flat_joint_model<Dim, Nr, Nalpha, Kinetics>>
+    : flat_joint_state_traits<Dim, Nr, Nalpha> {
+  using law = flat_joint_model<Dim, Nr, Nalpha, Kinetics>;
+  static step_stiffness stiffness(const typename law::params& p,
+                                  const typename law::kinematics& k) {
+    const flat_joint_stiffness s = law::stiffness(p, k);
+    return {s.kn, s.ks, s.kn_rot + s.ks_rot};
+  }
+  static constexpr bool outlives_neighbours = true;
+  static bool keep_alive(const typename law::result& r) { return !r.deletable; }
+  static bond_breaks breaks(const typename law::result& r) {
+    bond_breaks b;
+    for (int i = 0; i < r.break_count; ++i) {
+      const break_mode m = r.breaks[static_cast<std::size_t>(i)].mode;
+      if (m == break_mode::tension) ++b.tension;
+      else if (m == break_mode::shear) ++b.shear;
+    }
+    return b;
+  }
+  static bond_counts bonds(const typename law::state& s) {
+    return {s.bonded_count(), s.type == fj_interface::bonded ? law::elements : 0};
+  }
+  static constexpr bool skips_when_open = false;
+  static double open_gap(const typename law::params&) { return 0.0; }
+};
+
 }  // namespace rptdem

@@ -10,6 +10,7 @@
 #include "rptdem/contact/flat_joint_geometry.hpp"
 #include "rptdem/contact/flat_joint_params.hpp"
 #include "rptdem/core/events.hpp"
+#include "rptdem/core/host_contract.hpp"
 #include "rptdem/core/vec.hpp"
 
 #include <array>
@@ -56,92 +57,60 @@ struct flat_joint_state {
   }
 };
 
-/// Raw-storage support for hosts that keep N doubles per neighbour, and the i/j swap rule.
-template <int Dim, int Nr, int Nalpha = 1>
-struct flat_joint_state_traits {
-  static constexpr int elements = Nr * Nalpha;
-  using state = flat_joint_state<Dim, elements>;
-  using geometry = fj::layout<Dim, Nr, Nalpha>;
-  static constexpr int element_doubles = (Dim == 2 ? 1 : 2) + 3;
-  static constexpr int contact_doubles = Dim + (Dim == 3 ? 3 : 0) + 2 + (Dim == 2 ? 1 : 2) + 5;
-  static constexpr int doubles = elements * element_doubles + contact_doubles;
-
-  static double flags_of(const fj_element_state<Dim>& e) {
+/// The one field list of the flat-joint state, in raw-storage order (core/host_contract.hpp):
+/// per element F_s, F_n, mu_c and its flags in one double, then the contact's fields.
+struct flat_joint_state_fields {
+  static constexpr double flags_of(const auto& e) {
     return static_cast<double>((e.bonded ? 1 : 0) | (static_cast<int>(e.mode) << 1) |
                                (e.sliding ? 8 : 0) | (e.residual ? 16 : 0));
   }
-  static void set_flags(fj_element_state<Dim>& e, double v) {
+  static constexpr void set_flags(auto& e, double v) {
     const int f = static_cast<int>(v);
     e.bonded = (f & 1) != 0;
     e.mode = static_cast<break_mode>((f >> 1) & 3);
     e.sliding = (f & 8) != 0;
     e.residual = (f & 16) != 0;
   }
-
-  static void pack(const state& s, double* out) {
-    int i = 0;
-    for (const auto& e : s.elem) {
-      if constexpr (Dim == 2) {
-        out[i++] = e.fs;
-      } else {
-        out[i++] = e.fs[0];
-        out[i++] = e.fs[1];
-      }
-      out[i++] = e.fn;
-      out[i++] = e.mu_c;
-      out[i++] = flags_of(e);
-    }
-    for (double v : s.normal) out[i++] = v;
-    if constexpr (Dim == 3) {
-      for (double v : s.s_axis) out[i++] = v;
-    }
-    out[i++] = s.radius;
-    out[i++] = s.gap_ref;
-    if constexpr (Dim == 2) {
-      out[i++] = s.theta_b;
-    } else {
-      out[i++] = s.theta_b[0];
-      out[i++] = s.theta_b[1];
-    }
-    out[i++] = s.theta_t;
-    out[i++] = s.sigma_c;
-    out[i++] = s.coh;
-    out[i++] = s.creep_slip;
-    out[i++] = static_cast<double>(static_cast<int>(s.type));
+  static constexpr double type_of(fj_interface t) {
+    return static_cast<double>(static_cast<int>(t));
+  }
+  static constexpr void set_type(fj_interface& t, double v) {
+    t = static_cast<fj_interface>(static_cast<int>(v));
   }
 
-  static state unpack(const double* in) {
-    state s{};
-    int i = 0;
+  template <class S, class V>
+  static constexpr void fields(S& s, V& v) {
     for (auto& e : s.elem) {
-      if constexpr (Dim == 2) {
-        e.fs = in[i++];
-      } else {
-        e.fs[0] = in[i++];
-        e.fs[1] = in[i++];
-      }
-      e.fn = in[i++];
-      e.mu_c = in[i++];
-      set_flags(e, in[i++]);
+      v(e.fs);  // 2D one value, 3D the (s, t) components
+      v(e.fn);
+      v(e.mu_c);
+      v.coded(e, [](const auto& x) { return flags_of(x); },
+              [](auto& x, double f) { set_flags(x, f); });
     }
-    for (double& v : s.normal) v = in[i++];
-    if constexpr (Dim == 3) {
-      for (double& v : s.s_axis) v = in[i++];
-    }
-    s.radius = in[i++];
-    s.gap_ref = in[i++];
-    if constexpr (Dim == 2) {
-      s.theta_b = in[i++];
-    } else {
-      s.theta_b[0] = in[i++];
-      s.theta_b[1] = in[i++];
-    }
-    s.theta_t = in[i++];
-    s.sigma_c = in[i++];
-    s.coh = in[i++];
-    s.creep_slip = in[i++];
-    s.type = static_cast<fj_interface>(static_cast<int>(in[i++]));
-    return s;
+    v(s.normal);
+    v(s.s_axis);  // 3D only (no values in 2D)
+    v(s.radius);
+    v(s.gap_ref);
+    v(s.theta_b);
+    v(s.theta_t);
+    v(s.sigma_c);
+    v(s.coh);
+    v(s.creep_slip);
+    v.coded(s.type, type_of, set_type);
+  }
+};
+
+/// Raw-storage support for hosts that keep N doubles per neighbour, and the i/j swap rule.
+template <int Dim, int Nr, int Nalpha = 1>
+struct flat_joint_state_traits {
+  static constexpr int elements = Nr * Nalpha;
+  using state = flat_joint_state<Dim, elements>;
+  using geometry = fj::layout<Dim, Nr, Nalpha>;
+  static constexpr int doubles = raw::doubles<flat_joint_state_fields, state>();
+
+  static void pack(const state& s, double* out) { raw::pack<flat_joint_state_fields>(s, out); }
+  static state unpack(const double* in) {
+    return raw::unpack<flat_joint_state_fields, state>(in);
   }
 
   /// The same contact with pieces 1 and 2 exchanged. n -> -n; the frame keeps s and so

@@ -14,6 +14,7 @@
 
 #include "rptdem/core/energy.hpp"
 #include "rptdem/core/events.hpp"
+#include "rptdem/core/host_contract.hpp"
 #include "rptdem/core/kinematics.hpp"
 #include "rptdem/core/parameter_error.hpp"
 #include "rptdem/core/shear_frame.hpp"
@@ -217,40 +218,30 @@ struct linear_model {
   }
 };
 
+/// The one field list of the LM state, in raw-storage order (core/host_contract.hpp).
+template <int Dim>
+struct linear_state_fields {
+  template <class S, class V>
+  static constexpr void fields(S& s, V& v) {
+    v(s.fn);
+    v(s.fs);  // 2D one value, 3D three
+    v(s.normal);
+    v(s.mu_c);
+    v(s.creep_slip);
+    v(s.sliding);  // 0 or 1
+  }
+};
+
 /// Raw-storage support for hosts that keep N doubles per neighbour (LAMMPS history), and the
 /// rule for exchanging pieces 1 and 2.
 template <int Dim>
 struct linear_state_traits {
   using state = linear_state<Dim>;
-  static constexpr int doubles = 1 + (Dim == 2 ? 1 : 3) + Dim + 3;
+  static constexpr int doubles = raw::doubles<linear_state_fields<Dim>, state>();
 
-  static void pack(const state& s, double* out) {
-    int i = 0;
-    out[i++] = s.fn;
-    if constexpr (Dim == 2) {
-      out[i++] = s.fs;
-    } else {
-      for (double v : s.fs) out[i++] = v;
-    }
-    for (double v : s.normal) out[i++] = v;
-    out[i++] = s.mu_c;
-    out[i++] = s.creep_slip;
-    out[i++] = s.sliding ? 1.0 : 0.0;
-  }
+  static void pack(const state& s, double* out) { raw::pack<linear_state_fields<Dim>>(s, out); }
   static state unpack(const double* in) {
-    state s{};
-    int i = 0;
-    s.fn = in[i++];
-    if constexpr (Dim == 2) {
-      s.fs = in[i++];
-    } else {
-      for (double& v : s.fs) v = in[i++];
-    }
-    for (double& v : s.normal) v = in[i++];
-    s.mu_c = in[i++];
-    s.creep_slip = in[i++];
-    s.sliding = in[i++] != 0.0;
-    return s;
+    return raw::unpack<linear_state_fields<Dim>, state>(in);
   }
   /// The state of the same contact with pieces exchanged: n -> -n; the force on the new
   /// piece 2 is the opposite of the old one. In 2D t = z x n flips with n, so the scalar
@@ -263,6 +254,24 @@ struct linear_state_traits {
     }
     return t;
   }
+};
+
+/// The host contract of the LM: no bonds, no life beyond the neighbour list, and an open
+/// contact (gap above g_r) with no history may be skipped.
+template <int Dim, class Kinetics>
+struct host_traits<linear_model<Dim, Kinetics>> : linear_state_traits<Dim> {
+  using law = linear_model<Dim, Kinetics>;
+  static step_stiffness stiffness(const typename law::params& p,
+                                  const typename law::kinematics& k) {
+    const linear_stiffness s = law::stiffness(p, k);
+    return {s.kn, s.ks, 0.0};
+  }
+  static constexpr bool outlives_neighbours = false;
+  static bool keep_alive(const typename law::result&) { return false; }
+  static bond_breaks breaks(const typename law::result&) { return {}; }
+  static bond_counts bonds(const typename law::state&) { return {}; }
+  static constexpr bool skips_when_open = true;
+  static double open_gap(const typename law::params& p) { return p.gr; }
 };
 
 }  // namespace rptdem

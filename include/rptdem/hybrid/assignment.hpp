@@ -1,15 +1,17 @@
-// rptdem/hybrid/assignment.hpp: which contact law each grain pair gets in the hybrid
-// LM + FJCM model (physics.md 4, steps 1-3; design.md 4).
+// rptdem/hybrid/assignment.hpp: which contact law of a two-law hybrid each grain pair gets
+// at genesis (theory §4, steps 1-3). Law 0 is the default law: contacts created after
+// genesis get it, and so does a share `fraction` of the genesis pairs; law 1 gets the rest.
+// (In the paper's hybrid law 0 is the LM, law 1 the bonded FJCM and fraction is r_LM.)
 //
 // Two deterministic, seeded policies, both functions of the unordered pair ids and the seed
 // only, never of the order in which a host finds its contacts:
 //  * pair_hash_assignment: an independent draw per pair, u = pair_uniform(i, j, seed) in
-//    [0, 1), LM iff u < r_LM. Local: any thread or MPI rank computes the same answer for a
-//    pair without talking to anyone. The realised fraction is binomial around r_LM.
-//  * exact_fraction_assignment (physics.md 4 step 2): the candidate pairs, sorted by
-//    (min id, max id), are shuffled by a seeded Fisher-Yates; the first round(r_LM N) get
-//    the LM. Exact fraction, but needs the whole candidate list in one place (genesis).
-// Contacts created after genesis get the LM, model id 0 (PFC's default slot; step 3).
+//    [0, 1), law 0 iff u < fraction. Local: any thread or MPI rank computes the same answer
+//    for a pair without talking to anyone. The realised share is binomial around fraction.
+//  * exact_fraction_assignment (theory §4 step 2): the candidate pairs, sorted by
+//    (min id, max id), are shuffled by a seeded Fisher-Yates; the first round(fraction N) get
+//    law 0. Exact share, but needs the whole candidate list in one place (genesis).
+// Contacts created after genesis get law 0 (PFC's default slot; step 3).
 #pragma once
 
 #include "rptdem/core/parameter_error.hpp"
@@ -27,10 +29,10 @@ namespace rptdem {
 /// Index of a law in a hybrid<Laws...> (the position of the law in the list).
 using model_id = std::uint8_t;
 
-/// Slot of the LM: the default law, also given to every contact created after genesis.
-inline constexpr model_id lm_model_id = 0;
-/// Slot of the other law of a two-law hybrid (the bonded FJCM).
-inline constexpr model_id bonded_model_id = 1;
+/// Slot of the default law, also given to every contact created after genesis.
+inline constexpr model_id default_model_id = 0;
+/// Slot of the other law of a two-law assignment.
+inline constexpr model_id alternate_model_id = 1;
 
 /// A candidate contact: the ids of its two pieces (order irrelevant).
 struct particle_pair {
@@ -39,10 +41,10 @@ struct particle_pair {
 };
 
 struct assignment_params {
-  double lm_fraction = 0.1;  ///< r_LM = N_LM / (N_LM + N_FJ) [-]; physics.md 4 default 10:90
-  std::uint64_t seed = 0;    ///< seed of the draw or shuffle [-]
+  double fraction = 0.1;   ///< share of genesis pairs given law 0 [-] (the paper's r_LM, 10:90)
+  std::uint64_t seed = 0;  ///< seed of the draw or shuffle [-]
 
-  void validate() const { check::in_range("lm_fraction", lm_fraction, "-", 0.0, 1.0); }
+  void validate() const { check::in_range("fraction", fraction, "-", 0.0, 1.0); }
 };
 
 /// Independent per-pair draw through the pair hash. Stateless apart from its parameters, so
@@ -58,11 +60,11 @@ class pair_hash_assignment {
 
   /// The law of the genesis contact between pieces id_i and id_j.
   model_id assign(std::uint64_t id_i, std::uint64_t id_j) const noexcept {
-    return draw(id_i, id_j) < p_.lm_fraction ? lm_model_id : bonded_model_id;
+    return draw(id_i, id_j) < p_.fraction ? default_model_id : alternate_model_id;
   }
 
   /// The law of a contact created after genesis (physics.md 4 step 3).
-  static constexpr model_id new_contact_model() noexcept { return lm_model_id; }
+  static constexpr model_id new_contact_model() noexcept { return default_model_id; }
 
   const assignment_params& params() const noexcept { return p_; }
 
@@ -70,15 +72,15 @@ class pair_hash_assignment {
   assignment_params p_;
 };
 
-/// Exactly round(r_LM N) of N candidate pairs get the LM, chosen by a seeded shuffle of the
-/// candidates sorted by (min id, max id).
+/// Exactly round(fraction N) of N candidate pairs get law 0, chosen by a seeded shuffle of
+/// the candidates sorted by (min id, max id).
 class exact_fraction_assignment {
  public:
   explicit exact_fraction_assignment(const assignment_params& p) : p_(p) { p_.validate(); }
 
-  /// Number of LM contacts among n candidates: round(r_LM n), halves away from zero.
-  std::size_t lm_count(std::size_t n) const noexcept {
-    return static_cast<std::size_t>(std::llround(p_.lm_fraction * static_cast<double>(n)));
+  /// Number of law-0 contacts among n candidates: round(fraction n), halves away from zero.
+  std::size_t default_count(std::size_t n) const noexcept {
+    return static_cast<std::size_t>(std::llround(p_.fraction * static_cast<double>(n)));
   }
 
   /// Writes the law of candidates[c] into out[c]. The result for a pair does not depend on
@@ -116,9 +118,9 @@ class exact_fraction_assignment {
     for (std::size_t c = 0; c < n; ++c) order[c] = c;
     splitmix64 g(p_.seed);
     fisher_yates(std::span<std::size_t>(order), g);
-    const std::size_t n_lm = lm_count(n);
+    const std::size_t n_default = default_count(n);
     for (std::size_t t = 0; t < n; ++t) {
-      out[keys[order[t]].at] = t < n_lm ? lm_model_id : bonded_model_id;
+      out[keys[order[t]].at] = t < n_default ? default_model_id : alternate_model_id;
     }
   }
 
@@ -129,7 +131,7 @@ class exact_fraction_assignment {
   }
 
   /// The law of a contact created after genesis (physics.md 4 step 3).
-  static constexpr model_id new_contact_model() noexcept { return lm_model_id; }
+  static constexpr model_id new_contact_model() noexcept { return default_model_id; }
 
   const assignment_params& params() const noexcept { return p_; }
 

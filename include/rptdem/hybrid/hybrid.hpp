@@ -1,5 +1,5 @@
-// rptdem/hybrid/hybrid.hpp: a closed set of contact laws used side by side, the hybrid
-// LM + FJCM model (physics.md 4; design.md 4), e.g.
+// rptdem/hybrid/hybrid.hpp: a closed set of contact laws used side by side (theory §4), e.g.
+// the paper's LM + FJCM hybrid
 //   using model = rptdem::hybrid<rptdem::linear_model<2>, rptdem::flat_joint_model<2, 2>>;
 // Each contact carries a small model id (its law's position in the list); dispatch() turns
 // the id into a compile-time index through an if-chain over the ids (which the compiler
@@ -9,12 +9,15 @@
 //      contact_handle {model, index}, or
 //  (b) as one tagged record per contact, hybrid::state (model id + bytes of the largest
 //      law state), evaluated by the pure hybrid::evaluate() into a common result.
-// Which law a pair gets is the job of the assignment policies (hybrid/assignment.hpp).
+// Which law a pair gets is the job of the assignment policies (hybrid/assignment.hpp). The
+// host contract (core/host_contract.hpp) is dispatched by model id like evaluate(); hybrid
+// knows no particular law.
 #pragma once
 
 #include "rptdem/core/concepts.hpp"
 #include "rptdem/core/energy.hpp"
 #include "rptdem/core/events.hpp"
+#include "rptdem/core/host_contract.hpp"
 #include "rptdem/core/kinematics.hpp"
 #include "rptdem/core/parameter_error.hpp"
 #include "rptdem/core/vec.hpp"
@@ -40,18 +43,12 @@ namespace rptdem {
 /// pieces and the energies (what a host sums whatever the law), with a default-constructible
 /// state (so it can be copied out of the tagged record's bytes).
 template <class L>
-concept HybridMember = ContactLaw<L> && std::default_initializable<typename L::state> &&
-                       requires(const typename L::result& r) {
-                         { r.force } -> std::convertible_to<vec<L::dim>>;
-                         { r.moment1 } -> std::convertible_to<angular<L::dim>>;
-                         { r.moment2 } -> std::convertible_to<angular<L::dim>>;
-                         { r.energy } -> std::convertible_to<contact_energy>;
-                         { r.events } -> std::convertible_to<contact_event>;
-                       };
+concept HybridMember =
+    ContactLaw<L> && std::default_initializable<typename L::state> && SharedResult<L>;
 
 /// Where a contact's state lives in hybrid<...>::pools: the law and the index in its pool.
 struct contact_handle {
-  model_id model = lm_model_id;  ///< position of the law in the hybrid's list [-]
+  model_id model = default_model_id;  ///< position of the law in the hybrid's list [-]
   std::uint32_t index = 0;       ///< index in that law's pool [-]
   friend constexpr bool operator==(const contact_handle&, const contact_handle&) = default;
 };
@@ -116,6 +113,38 @@ struct hybrid {
   }
 
   // ---------------------------------------------------------------------------------------
+  // The host contract by model id (every law must satisfy HostLaw to use these).
+
+  /// The host contract of law I.
+  template <std::size_t I>
+  using contract = host_traits<law<I>>;
+
+  /// Stiffness of a contact of law id for the critical time step (throws for a bad id).
+  static step_stiffness stiffness(const params& p, model_id id, const kinematics& k) {
+    return dispatch(id, [&](auto I) {
+      constexpr std::size_t i = decltype(I)::value;
+      return contract<i>::stiffness(std::get<i>(p), k);
+    });
+  }
+  /// Whether contacts of law id may live beyond the neighbour list (false for a bad id).
+  static constexpr bool outlives_neighbours(model_id id) noexcept {
+    constexpr std::array<bool, count> t{host_traits<Laws>::outlives_neighbours...};
+    return valid_id(id) && t[id];
+  }
+  /// Whether an open contact of law id with no history may be skipped (false for a bad id).
+  static constexpr bool skips_when_open(model_id id) noexcept {
+    constexpr std::array<bool, count> t{host_traits<Laws>::skips_when_open...};
+    return valid_id(id) && t[id];
+  }
+  /// The gap beyond which an open contact of law id may be skipped [m] (throws for a bad id).
+  static double open_gap(const params& p, model_id id) {
+    return dispatch(id, [&](auto I) {
+      constexpr std::size_t i = decltype(I)::value;
+      return contract<i>::open_gap(std::get<i>(p));
+    });
+  }
+
+  // ---------------------------------------------------------------------------------------
   // (b) One tagged record per contact.
 
   static constexpr std::size_t state_size = std::max({sizeof(typename Laws::state)...});
@@ -127,7 +156,7 @@ struct hybrid {
   /// initial(), make() or set().
   struct state {
     alignas(state_align) std::array<std::byte, state_size> bytes{};
-    model_id model = lm_model_id;  ///< which law the bytes belong to [-]
+    model_id model = default_model_id;  ///< which law the bytes belong to [-]
 
     template <std::size_t I>
     static state make(const law_state<I>& s) noexcept {
@@ -209,8 +238,10 @@ struct hybrid {
     });
   }
   /// Initial state of a contact created after genesis: the default law, model id 0
-  /// (physics.md 4 step 3).
-  static state initial(const params& p, const kinematics& k) { return initial(p, lm_model_id, k); }
+  /// (theory §4 step 3).
+  static state initial(const params& p, const kinematics& k) {
+    return initial(p, default_model_id, k);
+  }
 
   /// Pure: the law of s.model evaluated on its state (throws for a bad id).
   static result evaluate(const params& p, const state& s, const kinematics& k) {
