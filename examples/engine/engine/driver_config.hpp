@@ -9,13 +9,43 @@
 #include "engine/install.hpp"
 #include "io/config.hpp"
 
+#include "rptdem/contact/flat_joint_params.hpp"
+#include "rptdem/contact/linear.hpp"  // linear_params_base: the lm.* keys bind to the LM
 #include "rptdem/kinetics/presets.hpp"
 
+#include <concepts>
 #include <cstdint>
 #include <string>
 #include <tuple>
+#include <type_traits>
 
 namespace rptdem::engine {
+
+namespace detail {
+/// The first of P... derived from Base.
+template <class Base, class... P>
+struct first_of_kind {};
+template <class Base, class P, class... Rest>
+struct first_of_kind<Base, P, Rest...>
+    : std::conditional_t<std::derived_from<P, Base>, std::type_identity<P>,
+                         first_of_kind<Base, Rest...>> {};
+
+template <class Base, class Params>
+struct params_of_kind;
+template <class Base, class... P>
+struct params_of_kind<Base, std::tuple<P...>> : first_of_kind<Base, P...> {
+  static_assert((std::size_t{std::derived_from<P, Base>} + ...) == 1,
+                "driver: the model needs exactly one law with params of this kind");
+};
+}  // namespace detail
+
+/// The params of the one law of s's model whose params derive from Base (get by type, so a
+/// driver binds the lm.* and fj.* keys whatever the order of its laws).
+template <class Base, class Sim>
+auto& params_of(Sim& s) {
+  return std::get<typename detail::params_of_kind<Base, typename Sim::model::params>::type>(
+      s.params);
+}
 
 /// The defaults a driver gives the keys of declare_bound_keys (the others are common).
 struct bound_key_defaults {
@@ -74,20 +104,20 @@ inline void declare_bound_keys(io::schema& s, const bound_key_defaults& d) {
   s.real("host.density_scale", 1.0, "-", "mass scaling for quasi-static runs", positive());
 }
 
-/// Sets the LM (law 0), wall and flat-joint (law 1) parameters and the host settings of s
+/// Sets the LM, wall (the LM's, law 0) and flat-joint parameters and the host settings of s
 /// from the config c.
 template <class Sim>
 void configure_from(Sim& s, const io::config& c) {
   const auto rpt = c.get<std::string>("rpt.material") == "slate" ? presets::slate()
                                                                   : presets::pseudo_rock();
-  auto& lm = std::get<0>(s.params);
+  auto& lm = params_of<linear_params_base>(s);
   lm.emod = c.get<double>("lm.emod");
   lm.kratio = c.get<double>("lm.kratio");
   lm.mu = c.get<double>("lm.mu");
   lm.rpt = rpt;
   s.wall_params = lm;
   s.wall_params.mu = c.get<double>("wall.mu");
-  auto& fj = std::get<1>(s.params);
+  auto& fj = params_of<flat_joint_params_base>(s);
   fj.emod = c.get<double>("fj.emod");
   fj.kratio = c.get<double>("fj.kratio");
   fj.sigma_c = c.get<double>("fj.sigma_c");

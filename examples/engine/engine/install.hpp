@@ -96,15 +96,15 @@ install_report install_hybrid(Sim& s, const install_spec& spec) {
     for (std::size_t k = 0; k < cand.size(); ++k) law[k] = a.assign(cand[k].i, cand[k].j);
   }
   // Per contact index: the assigned law (the install() callback sees contact indices).
-  std::vector<model_id> by_contact(s.contacts.size(), lm_model_id);
-  for (std::size_t k = 0; k < cand.size(); ++k) by_contact[where[k]] = law[k] == lm_model_id ? lm_model_id : static_cast<model_id>(FJ);
+  std::vector<model_id> by_contact(s.contacts.size(), default_model_id);
+  for (std::size_t k = 0; k < cand.size(); ++k) by_contact[where[k]] = law[k] == default_model_id ? default_model_id : static_cast<model_id>(FJ);
   std::vector<vec<Sim::dim>> force(s.contacts.size());
   for (std::size_t c = 0; c < s.contacts.size(); ++c) force[c] = s.contact_force(c);
 
   install_report rep;
   rep.candidates = cand.size();
   const auto& fp = std::get<FJ>(s.params);
-  for (auto m : law) rep.lm += m == lm_model_id ? 1 : 0;
+  for (auto m : law) rep.lm += m == default_model_id ? 1 : 0;
   auto assign = [&](std::size_t c) { return by_contact[c]; };
   auto make = [&](auto I, std::size_t c, const auto& kin) {
     constexpr std::size_t L = decltype(I)::value;

@@ -158,10 +158,10 @@ void update_damage(Sim& s) {
   for (const auto& k : s.contacts) {
     const auto b = Sim::model::dispatch(k.h.model, [&](auto I) {
       constexpr std::size_t L = decltype(I)::value;
-      return law_traits<typename Sim::model::template law<L>>::bonds(s.pools.template get<L>()[k.h.index]);
+      return Sim::model::template contract<L>::bonds(s.pools.template get<L>()[k.h.index]);
     });
-    now[k.i] += b[0]; now[k.j] += b[0];
-    init[k.i] += b[1]; init[k.j] += b[1];
+    now[k.i] += b.now; now[k.j] += b.now;
+    init[k.i] += b.installed; init[k.j] += b.installed;
   }
   for (std::size_t i = 0; i < s.P.size(); ++i)
     s.P.damage[i] = init[i] > 0 ? 1.0 - static_cast<double>(now[i]) / init[i] : 0.0;

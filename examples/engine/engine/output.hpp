@@ -112,9 +112,9 @@ class recorder {
       law.push_back(k.h.model);
       const auto bb = Sim::model::dispatch(k.h.model, [&](auto I) {
         constexpr std::size_t L = decltype(I)::value;
-        return law_traits<typename Sim::model::template law<L>>::bonds(s.pools.template get<L>()[k.h.index]);
+        return Sim::model::template contract<L>::bonds(s.pools.template get<L>()[k.h.index]);
       });
-      bonded.push_back(bb[1] > 0 ? static_cast<double>(bb[0]) / bb[1] : 0.0);
+      bonded.push_back(bb.installed > 0 ? static_cast<double>(bb.now) / bb.installed : 0.0);
     }
     auto c = io::lines_polydata(pts, D, lines);
     c.add_cell_vector("force", force, D);

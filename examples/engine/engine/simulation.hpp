@@ -1,6 +1,8 @@
 // engine/simulation.hpp: the DEM host loop (physics.md 5.1) over grains, walls and
 // persistent contacts carrying each law's state, with a hybrid set of laws
-// (rptdem::hybrid<Laws...>; law 0 is the LM: new contacts and all ball-wall contacts).
+// (rptdem::hybrid<Laws...>; law 0 is the default law: new contacts and all ball-wall
+// contacts). The engine asks the laws only through the host contract
+// (rptdem/core/host_contract.hpp).
 //
 // Cycle (5.1): half kick + drift; walls move (servo from the last forces, 5.4); neighbour
 // list rebuilt when the Verlet skin is used up; every contact evaluated (pure law calls,
@@ -12,11 +14,11 @@
 #pragma once
 
 #include "engine/cell_grid.hpp"
-#include "engine/law_traits.hpp"
 #include "engine/particles.hpp"
 #include "engine/reduce.hpp"
 #include "engine/walls.hpp"
 
+#include "rptdem/core/host_contract.hpp"
 #include "rptdem/core/kinematics_builders.hpp"
 #include "rptdem/hybrid/hybrid.hpp"
 
@@ -86,6 +88,8 @@ struct energy_totals {
 
 template <int Dim, class... Laws>
 class simulation {
+  static_assert((HostLaw<Laws> && ...), "engine: every law must satisfy rptdem::HostLaw");
+
  public:
   static constexpr int dim = Dim;
   using model = hybrid<Laws...>;
@@ -366,10 +370,7 @@ class simulation {
     for (std::size_t c = 0; c < contacts.size(); ++c) {
       const auto& k = contacts[c];
       const kin_t kin = pair_kinematics(c);
-      const stiffness_sample s = model::dispatch(k.h.model, [&](auto I) {
-        constexpr std::size_t L = decltype(I)::value;
-        return law_traits<typename model::template law<L>>::stiffness(std::get<L>(params), kin);
-      });
+      const step_stiffness s = model::stiffness(params, k.h.model, kin);
       kt[k.i] += s.kn + s.ks;
       kt[k.j] += s.kn + s.ks;
       kr[k.i] += s.ks * kin.branch1.squaredNorm() + s.krot;
@@ -378,7 +379,7 @@ class simulation {
     for (std::size_t c = 0; c < wcontacts.size(); ++c) {
       const auto& k = wcontacts[c];
       const kin_t kin = wall_kin(k);
-      const auto s = law_traits<wall_law>::stiffness(wall_params, kin);
+      const auto s = host_traits<wall_law>::stiffness(wall_params, kin);
       kt[k.ball] += s.kn + s.ks;
       kr[k.ball] += s.ks * kin.branch1.squaredNorm() + s.krot;
     }
@@ -390,7 +391,7 @@ class simulation {
         ball<Dim> b2 = b;
         b2.position[0] += 2.0 * P.r[i];
         const kin_t kin = ball_ball<Dim>(b, b2, 0.0);
-        const auto s = law_traits<typename model::template law<0>>::stiffness(std::get<0>(params), kin);
+        const auto s = model::stiffness(params, default_model_id, kin);
         ktr = s.kn + s.ks;
         krt = s.ks * P.r[i] * P.r[i];
       }
@@ -439,8 +440,8 @@ class simulation {
 
   /// Pairs with gap <= gap_max become contacts of the law `assign(c)` returns, their
   /// state made by `make(I, contact index, kinematics)` (installation, physics.md 3.9 / 4).
-  /// Existing states of pairs assigned law 0 are kept. Installed contacts of other laws
-  /// are kept (beyond the neighbour list) until their law reports them deletable.
+  /// Existing states of pairs assigned law 0 are kept. Installed contacts of laws that
+  /// outlive the neighbour list are kept beyond it until their law lets them go.
   template <class Assign, class Make>
   std::size_t install(double gap_max, Assign&& assign, Make&& make) {
     extra_cutoff_ = gap_max;
@@ -457,14 +458,14 @@ class simulation {
       }
       const model_id m = assign(c);
       model::check_id(m);
-      if (m == lm_model_id && k.h.model == lm_model_id) {
+      if (m == default_model_id && k.h.model == default_model_id) {
         k.h = move_state(k.h, np);
       } else {
         k.h = model::dispatch(m, [&](auto I) {
           constexpr std::size_t L = decltype(I)::value;
           return np.template add<L>(make(I, c, kin));
         });
-        k.keep = m == lm_model_id ? 0 : 1;
+        k.keep = model::outlives_neighbours(m) ? 1 : 0;
         k.active = 1;  // evaluate at the next step whatever the gap
       }
       ++installed;
@@ -558,7 +559,7 @@ class simulation {
     while (a < pairs.size() || b < contacts.size()) {
       const std::uint64_t ka = a < pairs.size() ? key(pairs[a].i, pairs[a].j) : ~0ull;
       const std::uint64_t kb = b < contacts.size() ? key(contacts[b].i, contacts[b].j) : ~0ull;
-      if (ka == kb && (contacts[b].h.model == lm_model_id || contacts[b].keep)) {
+      if (ka == kb && (!model::outlives_neighbours(contacts[b].h.model) || contacts[b].keep)) {
         pair_contact k = contacts[b];
         k.image = pairs[a].image;
         k.h = move_state(k.h, np);
@@ -566,8 +567,8 @@ class simulation {
         ++a;
         ++b;
       } else if (ka == kb) {
-        // A deletable flat joint (3.10) whose pieces are still near: the pair restarts as a
-        // new contact of law 0 (the LM).
+        // A contact its law let go (a deletable flat joint, theory §3.10) whose pieces are
+        // still near: the pair restarts as a new contact of law 0.
         ++b;
       } else if (ka < kb) {
         pair_contact k;
@@ -575,7 +576,7 @@ class simulation {
         k.j = pairs[a].j;
         k.image = pairs[a].image;
         const kin_t kin = pair_kin(k.i, k.j, k.image);
-        k.h = np.create(params, lm_model_id, kin);
+        k.h = np.create(params, default_model_id, kin);
         out.push_back(k);
         ++a;
       } else {
@@ -693,10 +694,8 @@ class simulation {
         if (c + prefetch_ahead < nc) prefetch_contact(contacts[c + prefetch_ahead]);
         auto& k = contacts[c];
         const vec_t xj = periodic ? vec_t(P.x[k.j] + shift_of(k.image)) : P.x[k.j];
-        if (k.h.model == lm_model_id && !k.active &&
-            law_traits<typename model::template law<0>>::skip_when_open) {
-          const double lim = P.r[k.i] + P.r[k.j] +
-                             law_traits<typename model::template law<0>>::open_gap(std::get<0>(params));
+        if (!k.active && model::skips_when_open(k.h.model)) {
+          const double lim = P.r[k.i] + P.r[k.j] + model::open_gap(params, k.h.model);
           if ((xj - P.x[k.i]).squaredNorm() > lim * lim) {
             cf_[c].setZero();
             cm1_[c] = zero_spin<Dim>();
@@ -720,10 +719,11 @@ class simulation {
           cm1_[c] = r.moment1;
           cm2_[c] = r.moment2;
           cev_[c] = r.events;
-          k.keep = law_traits<law>::keep(r) ? 1 : 0;
-          const auto br = law_traits<law>::breaks(r);
-          cbrk_[c] = br;
-          any_break |= static_cast<std::uint8_t>(br[0] | br[1]);
+          using contract = host_traits<law>;
+          k.keep = contract::keep_alive(r) ? 1 : 0;
+          const bond_breaks br = contract::breaks(r);
+          cbrk_[c] = {br.tension, br.shear};
+          any_break |= static_cast<std::uint8_t>(br.tension | br.shear);
           acc[0] += r.energy.strain;
           acc[1] += r.energy.slip;
           acc[2] += r.energy.creep;
@@ -828,7 +828,7 @@ class simulation {
       auto& g = groups[walls[k.wall].group];
       g.force += wf_[c];
       if (k.active) {
-        const auto s = law_traits<wall_law>::stiffness(wall_params, wall_kin(k));
+        const auto s = host_traits<wall_law>::stiffness(wall_params, wall_kin(k));
         const vec_t nn = walls[k.wall].normal;
         for (int a = 0; a < Dim; ++a) g.stiffness[a] += s.kn * nn[a] * nn[a] + s.ks * (1.0 - nn[a] * nn[a]);
         ++g.contacts;
