@@ -24,7 +24,7 @@ inline void material(hyb2& s) {
                               .phi_deg = 30.0, .mu = 0.6, .g_install = 2e-5},
                        .wall_mu = 0.0, .rpt = presets::slate()});
   s.settings.density = 2500.0;
-  s.settings.kappa = 1e6;  // strong creep, so RPT paths run too
+  s.set_kappa(1e6);  // strong creep, so RPT paths run too
 }
 
 // A bonded sample after genesis and installation, built once (1 thread).

@@ -75,7 +75,7 @@ inline void declare_bound_keys(io::schema& s, const bound_key_defaults& d) {
   s.real("host.density_scale", 1.0, "-", "mass scaling for quasi-static runs", positive());
 }
 
-/// Sets the LM (law 0), wall and flat-joint (law 1) parameters and the host settings of s
+/// Sets the LM, wall (the LM's, law 0) and flat-joint parameters and the host settings of s
 /// from the config c.
 template <class Sim>
 void configure_from(Sim& s, const io::config& c) {
@@ -93,7 +93,7 @@ void configure_from(Sim& s, const io::config& c) {
                .rpt = slate ? presets::slate() : presets::pseudo_rock()});
   s.settings.density = real("sample.density");
   s.settings.density_scale = real("host.density_scale");
-  s.settings.kappa = real("host.kappa");
+  s.set_kappa(real("host.kappa"));
   s.settings.lab_map = real("host.lab_map");
   s.settings.local_damping = real("host.damping");
   s.settings.dt_safety = real("host.dt_safety");

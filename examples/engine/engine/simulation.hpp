@@ -1,6 +1,8 @@
 // engine/simulation.hpp: the DEM host loop (physics.md 5.1) over grains, walls and
 // persistent contacts carrying each law's state, with a hybrid set of laws
-// (rptdem::hybrid<Laws...>; law 0 is the LM: new contacts and all ball-wall contacts).
+// (rptdem::hybrid<Laws...>; law 0 is the default law: new contacts and all ball-wall
+// contacts). The engine asks the laws only through the host contract
+// (rptdem/core/host_contract.hpp).
 //
 // Cycle (5.1): half kick + drift; walls move (servo from the last forces, 5.4); neighbour
 // list rebuilt when the Verlet skin is used up; every contact evaluated (pure law calls,
@@ -12,11 +14,11 @@
 #pragma once
 
 #include "engine/cell_grid.hpp"
-#include "engine/law_traits.hpp"
 #include "engine/particles.hpp"
 #include "engine/reduce.hpp"
 #include "engine/walls.hpp"
 
+#include "rptdem/core/host_contract.hpp"
 #include "rptdem/core/kinematics_builders.hpp"
 #include "rptdem/hybrid/hybrid.hpp"
 
@@ -41,7 +43,6 @@ struct host_settings {
   double skin = 0.0;            ///< Verlet skin [m]; 0 = 0.3 * smallest radius at first build
   double density = 2700.0;      ///< grain density [kg/m^3]
   double density_scale = 1.0;   ///< mass scaling for quasi-static runs [-] (5.3)
-  double kappa = 1.0;           ///< RPT time scale dt_RPT / dt_DEM [-] (1.6.5)
   double lab_map = 1.0;         ///< calibrated t_lab / t_RPT [-] (1.6.8)
   vec<Dim> gravity = vec<Dim>::Zero();  ///< [m/s^2]
 
@@ -52,7 +53,6 @@ struct host_settings {
     check::non_negative("host.skin", skin, "m");
     check::positive("host.density", density, "kg/m^3");
     check::positive("host.density_scale", density_scale, "-");
-    check::positive("host.kappa", kappa, "-");
     check::positive("host.lab_map", lab_map, "-");
   }
 };
@@ -88,6 +88,8 @@ struct energy_totals {
 
 template <int Dim, class... Laws>
 class simulation {
+  static_assert((HostLaw<Laws> && ...), "engine: every law must satisfy rptdem::HostLaw");
+
  public:
   static constexpr int dim = Dim;
   using model = hybrid<Laws...>;
@@ -128,23 +130,19 @@ class simulation {
   /// Bonds broken so far, both modes (the crack count of the outputs).
   std::uint64_t broken_bonds() const { return cracks_tension + cracks_shear; }
 
-  /// The RPT time scale kappa = dt_RPT / dt_DEM in force [-] (1.6.5).
-  double kappa() const { return settings.kappa; }
-  /// Sets kappa for the following steps (validated with the rest of the settings).
+  /// The RPT time scale kappa = dt_RPT / dt_DEM in force [-] (theory §1.6.5). The
+  /// simulation owns the RPT clock: every kinematics it builds carries this kappa.
+  double kappa() const { return kappa_; }
+  /// Sets kappa for the following steps; throws parameter_error unless kappa >= 0
+  /// (0: the steps run without RPT).
   void set_kappa(double k) {
-    if (k == settings.kappa) return;
-    settings.kappa = k;
-    prepare();
+    check::non_negative("kappa", k, "-");
+    kappa_ = k;
   }
 
-  /// Validates settings and law params and pushes kappa into every law's RPT params.
+  /// Validates settings and law params.
   void prepare() {
     settings.validate();
-    model::for_each_law([&](auto I) {
-      law_traits<typename model::template law<decltype(I)::value>>::set_time_scale(
-          std::get<decltype(I)::value>(params), settings.kappa);
-    });
-    law_traits<wall_law>::set_time_scale(wall_params, settings.kappa);
     model::validate(params);
     wall_params.validate();
   }
@@ -253,7 +251,7 @@ class simulation {
     if (skin_used_up()) rebuild();
 
     t_mech += h;
-    t_rpt += settings.kappa * h;
+    t_rpt += kappa_ * h;
 
     // 4-6. contact forces, sums, damping, second half kick.
     compute_forces();
@@ -355,7 +353,9 @@ class simulation {
   kin_t pair_kin(std::uint32_t i, std::uint32_t j, std::uint8_t image) const {
     ball<Dim> b1{P.x[i], P.v[i], P.w[i], P.r[i], P.mass[i]};
     ball<Dim> b2{vec_t(P.x[j] + shift_of(image)), P.v[j], P.w[j], P.r[j], P.mass[j]};
-    return ball_ball<Dim>(b1, b2, dt, t_mech);
+    kin_t kin = ball_ball<Dim>(b1, b2, dt, t_mech);
+    kin.kappa = kappa_;
+    return kin;
   }
 
   /// Time step from the stiffness criterion of physics.md 5.3, over the contacts that can
@@ -370,10 +370,7 @@ class simulation {
     for (std::size_t c = 0; c < contacts.size(); ++c) {
       const auto& k = contacts[c];
       const kin_t kin = pair_kinematics(c);
-      const stiffness_sample s = model::dispatch(k.h.model, [&](auto I) {
-        constexpr std::size_t L = decltype(I)::value;
-        return law_traits<typename model::template law<L>>::stiffness(std::get<L>(params), kin);
-      });
+      const step_stiffness s = model::stiffness(params, k.h.model, kin);
       kt[k.i] += s.kn + s.ks;
       kt[k.j] += s.kn + s.ks;
       kr[k.i] += s.ks * kin.branch1.squaredNorm() + s.krot;
@@ -382,7 +379,7 @@ class simulation {
     for (std::size_t c = 0; c < wcontacts.size(); ++c) {
       const auto& k = wcontacts[c];
       const kin_t kin = wall_kin(k);
-      const auto s = law_traits<wall_law>::stiffness(wall_params, kin);
+      const auto s = host_traits<wall_law>::stiffness(wall_params, kin);
       kt[k.ball] += s.kn + s.ks;
       kr[k.ball] += s.ks * kin.branch1.squaredNorm() + s.krot;
     }
@@ -394,7 +391,7 @@ class simulation {
         ball<Dim> b2 = b;
         b2.position[0] += 2.0 * P.r[i];
         const kin_t kin = ball_ball<Dim>(b, b2, 0.0);
-        const auto s = law_traits<typename model::template law<0>>::stiffness(std::get<0>(params), kin);
+        const auto s = model::stiffness(params, default_model_id, kin);
         ktr = s.kn + s.ks;
         krt = s.ks * P.r[i] * P.r[i];
       }
@@ -443,8 +440,8 @@ class simulation {
 
   /// Pairs with gap <= gap_max become contacts of the law `assign(c)` returns, their
   /// state made by `make(I, contact index, kinematics)` (installation, physics.md 3.9 / 4).
-  /// Existing states of pairs assigned law 0 are kept. Installed contacts of other laws
-  /// are kept (beyond the neighbour list) until their law reports them deletable.
+  /// Existing states of pairs assigned law 0 are kept. Installed contacts of laws that
+  /// outlive the neighbour list are kept beyond it until their law lets them go.
   template <class Assign, class Make>
   std::size_t install(double gap_max, Assign&& assign, Make&& make) {
     extra_cutoff_ = gap_max;
@@ -461,14 +458,14 @@ class simulation {
       }
       const model_id m = assign(c);
       model::check_id(m);
-      if (m == lm_model_id && k.h.model == lm_model_id) {
+      if (m == default_model_id && k.h.model == default_model_id) {
         k.h = move_state(k.h, np);
       } else {
         k.h = model::dispatch(m, [&](auto I) {
           constexpr std::size_t L = decltype(I)::value;
           return np.template add<L>(make(I, c, kin));
         });
-        k.keep = m == lm_model_id ? 0 : 1;
+        k.keep = model::outlives_neighbours(m) ? 1 : 0;
         k.active = 1;  // evaluate at the next step whatever the gap
       }
       ++installed;
@@ -503,6 +500,8 @@ class simulation {
   std::vector<vec_t> shifts_;  ///< periodic image shifts (derived from dom at rebuild)
 
  private:
+  double kappa_ = 1.0;  ///< RPT time scale dt_RPT / dt in force [-] (theory §1.6.5)
+
   static double sgn(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
   contact_handle move_state(contact_handle h, typename model::pools& to) const {
@@ -560,7 +559,7 @@ class simulation {
     while (a < pairs.size() || b < contacts.size()) {
       const std::uint64_t ka = a < pairs.size() ? key(pairs[a].i, pairs[a].j) : ~0ull;
       const std::uint64_t kb = b < contacts.size() ? key(contacts[b].i, contacts[b].j) : ~0ull;
-      if (ka == kb && (contacts[b].h.model == lm_model_id || contacts[b].keep)) {
+      if (ka == kb && (!model::outlives_neighbours(contacts[b].h.model) || contacts[b].keep)) {
         pair_contact k = contacts[b];
         k.image = pairs[a].image;
         k.h = move_state(k.h, np);
@@ -568,8 +567,8 @@ class simulation {
         ++a;
         ++b;
       } else if (ka == kb) {
-        // A deletable flat joint (3.10) whose pieces are still near: the pair restarts as a
-        // new contact of law 0 (the LM).
+        // A contact its law let go (a deletable flat joint, theory §3.10) whose pieces are
+        // still near: the pair restarts as a new contact of law 0.
         ++b;
       } else if (ka < kb) {
         pair_contact k;
@@ -577,7 +576,7 @@ class simulation {
         k.j = pairs[a].j;
         k.image = pairs[a].image;
         const kin_t kin = pair_kin(k.i, k.j, k.image);
-        k.h = np.create(params, lm_model_id, kin);
+        k.h = np.create(params, default_model_id, kin);
         out.push_back(k);
         ++a;
       } else {
@@ -614,6 +613,7 @@ class simulation {
     kin.length = P.r[i];
     kin.mass = P.mass[i];
     kin.dt = dt;
+    kin.kappa = kappa_;
     kin.time = t_mech;
     return kin;
   }
@@ -694,10 +694,8 @@ class simulation {
         if (c + prefetch_ahead < nc) prefetch_contact(contacts[c + prefetch_ahead]);
         auto& k = contacts[c];
         const vec_t xj = periodic ? vec_t(P.x[k.j] + shift_of(k.image)) : P.x[k.j];
-        if (k.h.model == lm_model_id && !k.active &&
-            law_traits<typename model::template law<0>>::skip_when_open) {
-          const double lim = P.r[k.i] + P.r[k.j] +
-                             law_traits<typename model::template law<0>>::open_gap(std::get<0>(params));
+        if (!k.active && model::skips_when_open(k.h.model)) {
+          const double lim = P.r[k.i] + P.r[k.j] + model::open_gap(params, k.h.model);
           if ((xj - P.x[k.i]).squaredNorm() > lim * lim) {
             cf_[c].setZero();
             cm1_[c] = zero_spin<Dim>();
@@ -709,7 +707,8 @@ class simulation {
         }
         ball<Dim> b1{P.x[k.i], P.v[k.i], P.w[k.i], P.r[k.i], P.mass[k.i]};
         ball<Dim> b2{xj, P.v[k.j], P.w[k.j], P.r[k.j], P.mass[k.j]};
-        const kin_t kin = ball_ball<Dim>(b1, b2, dt, t_mech);
+        kin_t kin = ball_ball<Dim>(b1, b2, dt, t_mech);
+        kin.kappa = kappa_;
         model::dispatch(k.h.model, [&](auto I) {
           constexpr std::size_t L = decltype(I)::value;
           using law = typename model::template law<L>;
@@ -720,10 +719,11 @@ class simulation {
           cm1_[c] = r.moment1;
           cm2_[c] = r.moment2;
           cev_[c] = r.events;
-          k.keep = law_traits<law>::keep(r) ? 1 : 0;
-          const auto br = law_traits<law>::breaks(r);
-          cbrk_[c] = br;
-          any_break |= static_cast<std::uint8_t>(br[0] | br[1]);
+          using contract = host_traits<law>;
+          k.keep = contract::keep_alive(r) ? 1 : 0;
+          const bond_breaks br = contract::breaks(r);
+          cbrk_[c] = {br.tension, br.shear};
+          any_break |= static_cast<std::uint8_t>(br.tension | br.shear);
           acc[0] += r.energy.strain;
           acc[1] += r.energy.slip;
           acc[2] += r.energy.creep;
@@ -828,7 +828,7 @@ class simulation {
       auto& g = groups[walls[k.wall].group];
       g.force += wf_[c];
       if (k.active) {
-        const auto s = law_traits<wall_law>::stiffness(wall_params, wall_kin(k));
+        const auto s = host_traits<wall_law>::stiffness(wall_params, wall_kin(k));
         const vec_t nn = walls[k.wall].normal;
         for (int a = 0; a < Dim; ++a) g.stiffness[a] += s.kn * nn[a] * nn[a] + s.ks * (1.0 - nn[a] * nn[a]);
         ++g.contacts;

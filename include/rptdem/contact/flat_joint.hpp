@@ -396,7 +396,7 @@ struct flat_joint_model {
   static void coulomb_cap(const params& p, const kinematics& k, double ae, double kse, double fn,
                           const fj_element_state<Dim>& es, element_trial& t,
                           fj_element_state<Dim>& en, result& r) {
-    const double mu = Kinetics::friction(p.rpt, es.mu_c, t.du_mag, k.dt);
+    const double mu = Kinetics::friction(p.rpt, es.mu_c, t.du_mag, k.dt, k.kappa);
     const double fmax = mu * fn + (es.residual ? ae * p.coh_res : 0.0);
     const double ft = fj::norm2(t.f1, t.f2);
     en.sliding = ft > fmax;
@@ -413,7 +413,7 @@ struct flat_joint_model {
   static void relax_element(const params& p, const kinematics& k, const step_frame& f,
                             double ae, double kse, double fn, const fj_element_state<Dim>& es,
                             element_trial& t, fj_element_state<Dim>& en, result& r) {
-    const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(t.f1, t.f2), fn, kse, k.dt);
+    const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(t.f1, t.f2), fn, kse, k.dt, k.kappa);
     if (rel.crept) {
       t.f1 *= rel.factor;
       t.f2 *= rel.factor;
@@ -441,7 +441,7 @@ struct flat_joint_model {
       s2 += fs_component(en, 1);
     }
     if (!any) return;
-    const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(s1, s2), fn_u, ks_u, k.dt);
+    const unit_relaxation rel = Kinetics::relax(p.rpt, fj::norm2(s1, s2), fn_u, ks_u, k.dt, k.kappa);
     if (rel.crept) {
       for (int e = 0; e < elements; ++e) {
         const auto ue = static_cast<std::size_t>(e);
@@ -553,6 +553,35 @@ struct flat_joint_model {
       return x1 * sa + x2 * n.cross(sa);
     }
   }
+};
+
+/// The host contract of the flat joint: bonded elements break by mode, and an installed
+/// contact lives beyond the neighbour list until the law declares it deletable (theory §3.10).
+template <int Dim, int Nr, int Nalpha, class Kinetics>
+struct host_traits<flat_joint_model<Dim, Nr, Nalpha, Kinetics>>
+    : flat_joint_state_traits<Dim, Nr, Nalpha> {
+  using law = flat_joint_model<Dim, Nr, Nalpha, Kinetics>;
+  static step_stiffness stiffness(const typename law::params& p,
+                                  const typename law::kinematics& k) {
+    const flat_joint_stiffness s = law::stiffness(p, k);
+    return {s.kn, s.ks, s.kn_rot + s.ks_rot};
+  }
+  static constexpr bool outlives_neighbours = true;
+  static bool keep_alive(const typename law::result& r) { return !r.deletable; }
+  static bond_breaks breaks(const typename law::result& r) {
+    bond_breaks b;
+    for (int i = 0; i < r.break_count; ++i) {
+      const break_mode m = r.breaks[static_cast<std::size_t>(i)].mode;
+      if (m == break_mode::tension) ++b.tension;
+      else if (m == break_mode::shear) ++b.shear;
+    }
+    return b;
+  }
+  static bond_counts bonds(const typename law::state& s) {
+    return {s.bonded_count(), s.type == fj_interface::bonded ? law::elements : 0};
+  }
+  static constexpr bool skips_when_open = false;
+  static double open_gap(const typename law::params&) { return 0.0; }
 };
 
 }  // namespace rptdem
