@@ -11,6 +11,13 @@ if(TARGET rptdem::units)
 endif()
 add_test(NAME unit COMMAND rptdem_unit_tests)
 
+# The conformance suite of the host contract, over every law.
+file(GLOB RPTDEM_CONFORMANCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/*.cpp)
+add_executable(rptdem_conformance_tests ${RPTDEM_CONFORMANCE_SOURCES})
+target_link_libraries(rptdem_conformance_tests PRIVATE rptdem::rptdem doctest::doctest
+                      rptdem_project_options)
+add_test(NAME conformance COMMAND rptdem_conformance_tests)
+
 # Engine tests, once the example engine exists.
 file(GLOB RPTDEM_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
 if(RPTDEM_ENGINE_TEST_SOURCES AND TARGET rptdem_engine)
