@@ -38,8 +38,8 @@ inline void add_hold_start_options(CLI::App& app, double& hold_tolerance, double
                  "--stress and --stress-target; 0: " + otherwise + ")")
       ->capture_default_str();
   app.add_option("--static-ratio", static_ratio,
-                 "then at the first row from there with the --unbalanced column <= this: "
-                 "settled under the load (0: at the load on)")
+                 "the hold starts later, at the first row from there with the --unbalanced "
+                 "column <= this: settled under the load (0: at the load on)")
       ->capture_default_str();
 }
 

@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
   app.add_option("--ramp-fraction", opt.ramp_fraction, "loading ramp / T_k")
       ->capture_default_str();
   add_hold_start_options(app, opt.hold_tolerance, opt.static_ratio,
-                         "the load is on (the hold starts)", "after --ramp-fraction");
+                         "the load is on", "after --ramp-fraction");
   app.add_option("--min-rows", opt.min_rows, "fewer rows: stage not analysed")
       ->capture_default_str();
 
