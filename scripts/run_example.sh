@@ -13,7 +13,7 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRPTDEM_NATIVE=ON > /d
 cmake --build "$build" -j "$jobs" --target rptdem_ucmct rptdem_creep_signature
 "$build/examples/ucmct/rptdem_ucmct" --config examples/ucmct/ucmct.toml --preset default \
   --out "$out" "$@"
-# The verdict of physics.md 7.2 on every signature the UCMCT asks for (JSON; docs/ucmct.md
+# The verdict of theory §7.2 on every signature the UCMCT asks for (JSON; docs/ucmct.md
 # lists which are met); informative here, so it never fails the run. Each stage's creep is
 # counted as in summary.json: from the first row whose platen stress is within
 # creep.load_on_tol (0.5 %) of the stage stress and whose R_u is at most creep.static_ratio

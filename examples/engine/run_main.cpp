@@ -1,6 +1,6 @@
 // rptdem_engine_run: runs a configured bonded sample on the example engine: genesis by
 // radius expansion, hybrid LM + FJ installation, then axial creep stages under a lateral
-// servo (physics.md 5.6), with the output contract of docs/engine.md (history.csv,
+// servo (theory §5.6), with the output contract of docs/engine.md (history.csv,
 // summary.json, config.toml, vtk/, plots/), a progress line, and checkpoint/restart.
 //   rptdem_engine_run --preset quick --out out/run --set load.stress=[3e5,5e5]
 #include "engine/box.hpp"

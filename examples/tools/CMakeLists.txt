@@ -1,4 +1,4 @@
-# The creep-signature checker shared by the paper's cases (physics.md 7.2); see
+# The creep-signature checker shared by the paper's cases (theory §7.2); see
 # docs/creep_signature.md.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)

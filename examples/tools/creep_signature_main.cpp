@@ -1,5 +1,5 @@
 // rptdem_creep_signature: checks a history CSV for the creep-stage signatures of
-// physics.md 7.2 and prints the verdict as JSON. Exit codes: 0 every --require met (or none
+// theory §7.2 and prints the verdict as JSON. Exit codes: 0 every --require met (or none
 // given), 1 at least one not met, 2 bad usage or input. Documented in docs/creep_signature.md.
 #include "cli_columns.hpp"
 #include "tool_main.hpp"
@@ -41,7 +41,7 @@ void summary(std::ostream& os, const analysis_result& a,
 
 int main(int argc, char** argv) {
   CLI::App app{"Creep-stage signatures (primary, secondary, tertiary, failure) of a history "
-               "CSV, after physics.md 7.2; verdict as JSON on stdout."};
+               "CSV, after theory §7.2; verdict as JSON on stdout."};
   std::string file;
   column_names cols;
   bool single_stage = false, quiet = false;

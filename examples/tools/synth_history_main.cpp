@@ -2,7 +2,7 @@
 // analytic curves of creep_signature/synthetic.hpp, for the CLI tests (and as a demo input).
 // Stages 0-3: Burgers-like primary + secondary at rising stress; stage 4: three-stage creep
 // cut at failure (flag column). Crack count follows creep strain; the steady rate grows
-// exponentially with stress, as RPT predicts (physics.md 7.2 stress dependence).
+// exponentially with stress, as RPT predicts (theory §7.2 stress dependence).
 // Usage: rptdem_creep_signature_synth OUT.csv [noise_sigma]
 #include "creep_signature/synthetic.hpp"
 
@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   out << "# synthetic multistage creep history (rptdem_creep_signature_synth)\n";
   out << "time_s,stage,strain,stress_MPa,cracks,failed\n";
   out.precision(12);
-  const double T = 12.0;    // stage duration [s] (physics.md 6(b): 12 s per stage)
+  const double T = 12.0;    // stage duration [s] (theory §6(b): 12 s per stage)
   const int rows = 600;     // per stage
   double t0 = 0.0, eps0 = 0.0;
   std::mt19937 gen(7);

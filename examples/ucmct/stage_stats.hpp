@@ -1,5 +1,5 @@
 // stage_stats.hpp: the per-stage numbers of a creep stage from its recorded (t, strain,
-// stress, R_u) rows (physics.md 7 conventions): instantaneous strain (until the platen
+// stress, R_u) rows (theory §7 conventions): instantaneous strain (until the platen
 // stress first comes within a tolerance of the stage stress and the specimen has settled
 // under it), creep strain (from then on), and the
 // minimum of the smoothed strain rate, by central differences over a window of a few per

@@ -1,5 +1,5 @@
 // rptdem_ucmct: the paper's first case, the uniaxial compression multistage creep test on
-// slate (physics.md 6(a); protocol 5.6; clocks 1.6.5 / 1.6.8; acceptance 7.2), on the
+// slate (theory §6(a); protocol 5.6; clocks 1.6.5 / 1.6.8; acceptance 7.2), on the
 // example engine. One genesis + hybrid LM/FJ installation; a copy of the installed sample
 // runs the short-term test (platen fast while elastic, slow near the peak) that measures
 // sigma_peak, E and nu; the original then runs the creep stages at fractions of that
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   const auto schema = make_schema();
   return io::run_cli(argc, argv,
                      {.program = "rptdem_ucmct",
-                      .description = "UCMCT on slate (physics.md 6(a)): genesis, "
+                      .description = "UCMCT on slate (theory §6(a)): genesis, "
                                      "short-term test, multistage creep to failure.",
                       .default_out = "out/ucmct",
                       .keys = &schema,

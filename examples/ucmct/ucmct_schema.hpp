@@ -1,5 +1,5 @@
 // ucmct_schema.hpp: the config keys of rptdem_ucmct, the uniaxial compression multistage
-// creep test on slate (physics.md 6(a), 5.6, issue 5). Every key has a unit and a check;
+// creep test on slate (theory §6(a), 5.6). Every key has a unit and a check;
 // the defaults are the `default` preset (2D, 50 mm x 100 mm, about 10,000 grains), and
 // ucmct.toml repeats them with the `quick` preset. Stage stresses are fractions of the
 // sigma_peak this run measures in its own short-term test, never absolute numbers.
@@ -31,12 +31,12 @@ inline void declare_hold_keys(rptdem::io::schema& s) {
   using namespace rptdem::io::checks;
   s.real("creep.adapt_ru", 1e-3, "-", "quasi-static limit on R_u during holds (5.6 item 5): above it kappa is halved", positive());
   s.real("creep.adapt_servo_tol", 0.005, "-", "quasi-static limit on the platen stress error during holds (5.4: 0.5 %)", positive());
-  s.real("creep.lag_fraction", 0.5, "-", "> 0: cap the hold's kappa so the assembly's relaxation (creep.relax_transits wave transits) lasts at most this share of the time since the hold began (physics.md 1.6.5: relaxation << creep time); 0 = no cap", in_range(0.0, 10.0));
+  s.real("creep.lag_fraction", 0.5, "-", "> 0: cap the hold's kappa so the assembly's relaxation (creep.relax_transits wave transits) lasts at most this share of the time since the hold began (theory §1.6.5: relaxation << creep time); 0 = no cap", in_range(0.0, 10.0));
   s.real("creep.relax_transits", 3.0, "-", "P-wave transits of the specimen height the assembly needs to follow a change (measured: docs/ucmct.md)", positive());
   s.integer("creep.adapt_every", 200, "-", "steps per adaptive-kappa decision", positive());
 }
 
-/// Creep failure (physics.md 5.6 item 4, 5.4).
+/// Creep failure (theory §5.6 item 4, 5.4).
 inline void declare_failure_keys(rptdem::io::schema& s) {
   using namespace rptdem::io::checks;
   s.real("creep.fail_rate_factor", 100.0, "-", "failure when the smoothed rate > factor x the stage minimum and rising (5.6 4(i)); 0 = off", non_negative());
@@ -56,7 +56,7 @@ inline void declare_hold_start_keys(rptdem::io::schema& s) {
 inline rptdem::io::schema make_schema() {
   using namespace rptdem::io::checks;
   rptdem::io::schema s;
-  // Specimen and genesis (physics.md 6(a), 5.6 step 1).
+  // Specimen and genesis (theory §6(a), 5.6 step 1).
   s.real("sample.width", 0.05, "m", "specimen width (x)", positive());
   s.real("sample.height", 0.10, "m", "specimen height (y, the loading axis)", positive());
   rptdem::engine::declare_bound_keys(
@@ -84,7 +84,7 @@ inline rptdem::io::schema make_schema() {
   s.real("short.fit_lo", 0.1, "-", "lower bound of the modulus fit, share of sigma_peak", in_range(0.0, 1.0));
   s.real("short.fit_hi", 0.5, "-", "upper bound of the modulus fit, share of sigma_peak", in_range(0.0, 1.0));
   s.integer("short.record_every", 100, "-", "history row interval of the short-term test [steps]", positive());
-  // Creep stages (physics.md 5.6; issue 5 item 4).
+  // Creep stages (theory §5.6).
   s.real_array("creep.ratios", {0.5, 0.6, 0.7, 0.8, 0.9}, "-", "stage stress / sigma_peak", positive());
   s.real("creep.stage_lab_h", 24.0, "h", "lab duration of each stage", positive());
   s.integer("creep.last_stage_extend", 1, "-", "lab duration factor of the last stage (1 = same as others)", positive());

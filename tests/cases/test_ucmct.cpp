@@ -1,6 +1,6 @@
-// The UCMCT case (issue 5): the per-stage numbers against closed forms, the `quick`
+// The UCMCT case (theory §6(a)): the per-stage numbers against closed forms, the `quick`
 // preset end to end (short-term test, two creep stages, failure) with the creep-signature
-// checker (physics.md 7.2), and checkpoint/restart of the creep phase against an
+// checker (theory §7.2), and checkpoint/restart of the creep phase against an
 // uninterrupted run. Expected values come from physics and from the output contract,
 // never from a previous run of the code.
 #include "stage_stats.hpp"
@@ -367,12 +367,12 @@ TEST_SUITE("ucmct_quick") {
     CHECK(stages[1].at("creep_strain").get<double>() > stages[0].at("creep_strain").get<double>());
     CHECK(stages[1].at("min_strain_rate_per_h").get<double>() >
           stages[0].at("min_strain_rate_per_h").get<double>());
-    // The full stage ran in lab time before the last one (the time map, physics.md 1.6.8).
+    // The full stage ran in lab time before the last one (the time map, theory §1.6.8).
     const double stage_h = j.at("config").at("creep").at("stage_lab_h");
     CHECK(stages[0].at("duration_lab_h").get<double>() >= stage_h);
     CHECK(stages[1].at("duration_lab_h").get<double>() < stage_h);
 
-    // Signatures with the checker (physics.md 7.2): no failure and no tertiary creep below
+    // Signatures with the checker (theory §7.2): no failure and no tertiary creep below
     // the last stage; in the last one tertiary creep (a rise >= 10 x the minimum rate,
     // accelerating through the last 10 % of the time to failure), a crack burst (dN/dt >= 10 x
     // its secondary value) and creep failure (exit code 0 = all met).
@@ -390,7 +390,7 @@ TEST_SUITE("ucmct_quick") {
     const auto v = read_json(verdict);
     const auto& s0 = v.at("stages").at(0);
     const auto& s1 = v.at("stages").at(1);
-    // Primary creep below the last stage: rate(0.05 T) / rate(0.5 T) >= 3 (physics.md 7.2;
+    // Primary creep below the last stage: rate(0.05 T) / rate(0.5 T) >= 3 (theory §7.2;
     // measured 15.5 with the lag cap of the holds, 1.75 without it, when kappa outran the
     // assembly's relaxation; docs/ucmct.md). "Decreases monotonically" is reported, not
     // required: on ~1,900 grains bursts of bond breaks show in the rate.

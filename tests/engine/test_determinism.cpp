@@ -1,4 +1,4 @@
-// Determinism (design.md 5): 1 and 2 threads give bit-identical trajectories, and a run
+// Determinism (docs/engine.md): 1 and 2 threads give bit-identical trajectories, and a run
 // checkpointed, killed and restarted reproduces the uninterrupted run bit for bit.
 #include <doctest/doctest.h>
 

@@ -1,5 +1,5 @@
 // Engine dynamics against mechanics: energy conservation of an undamped collision
-// (velocity Verlet, physics.md 5.1), the critical time step (5.3), local damping (5.2).
+// (velocity Verlet, theory §5.1), the critical time step (5.3), local damping (5.2).
 #include <doctest/doctest.h>
 
 #include "engine/simulation.hpp"

@@ -1,4 +1,4 @@
-// Tunnel-style excavation through the engine's public hooks (physics.md 6(c)): grains inside
+// Tunnel-style excavation through the engine's public hooks (theory §6(c)): grains inside
 // a radius are removed and replaced by the forces they exerted, which keeps every remaining
 // grain's force balance unchanged; a staged release then lets the opening converge.
 #include <doctest/doctest.h>

@@ -1,4 +1,4 @@
-// Installation of the hybrid LM + FJ material (physics.md 3.9, 4): the assigned LM fraction
+// Installation of the hybrid LM + FJ material (theory §3.9, 4): the assigned LM fraction
 // is exact, types follow phi_B, and an installed sample at rest stays at rest.
 #include <doctest/doctest.h>
 

@@ -1,4 +1,4 @@
-// Adaptive kappa (engine/kappa_adapt.hpp, physics.md 5.6 item 5): the controller's rule, its
+// Adaptive kappa (engine/kappa_adapt.hpp, theory §5.6 item 5): the controller's rule, its
 // input checks, the RPT clock it drives (t_RPT advances by exactly kappa dt per step, whatever
 // kappa is) and a restart in the middle of an adaptation window.
 #include <doctest/doctest.h>

@@ -1,4 +1,4 @@
-// Stress servo (physics.md 5.4): a confined packing held at a target stress stays within
+// Stress servo (theory §5.4): a confined packing held at a target stress stays within
 // 0.5 % of it; genesis by radius expansion reaches the target porosity and sigma0.
 #include <doctest/doctest.h>
 
@@ -110,7 +110,7 @@ TEST_CASE("region strain recovers an imposed homogeneous strain and ignores rigi
   sim2 s = sample().s;
   const std::vector<vec<2>> x0 = s.P.x;
   const vec<2> c(2e-3, 2e-3);
-  // Affine field u = -eps (x - c) + t, eps symmetric, compression positive (physics.md 5.5).
+  // Affine field u = -eps (x - c) + t, eps symmetric, compression positive (theory §5.5).
   Eigen::Matrix2d eps;
   eps << 1.2e-3, -3.0e-4, -3.0e-4, -4.5e-4;
   const vec<2> t(5e-6, -2e-6);

@@ -1,4 +1,4 @@
-// Direct shear creep test split box (physics.md 5.4, 6(b)) built from the engine's public
+// Direct shear creep test split box (theory §5.4, 6(b)) built from the engine's public
 // pieces only: bounded walls, rigid wall groups and per-axis servos. The lower half is one
 // fixed group, the upper half one rigid group moved by a shear-stress servo on x, the top
 // platen its own group holding sigma_n = 1.4 MPa on y (constant normal load).

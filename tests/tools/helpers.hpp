@@ -1,5 +1,5 @@
 // tests/tools/helpers.hpp: stages built from the analytic curves of synthetic.hpp, and the
-// criteria of physics.md 7.2 applied to the curves' exact rates (no smoothing), which give
+// criteria of theory §7.2 applied to the curves' exact rates (no smoothing), which give
 // the expected values the checker's smoothed estimates are compared with.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Failure criteria (physics.md 5.6 item 4, 5.4 servo) and the crack criteria of 7.2
+// Failure criteria (theory §5.6 item 4, 5.4 servo) and the crack criteria of 7.2
 // (burst, damage-strain rank correlation).
 #include "helpers.hpp"
 

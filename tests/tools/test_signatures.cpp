@@ -1,4 +1,4 @@
-// Creep-stage signatures (physics.md 7.2) on analytic creep curves: the expected values come
+// Creep-stage signatures (theory §7.2) on analytic creep curves: the expected values come
 // from the curves' exact rates, never from the checker's own output.
 #include "helpers.hpp"
 

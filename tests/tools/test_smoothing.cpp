@@ -1,4 +1,4 @@
-// Time-based moving average and central-difference rate (physics.md 7 conventions).
+// Time-based moving average and central-difference rate (theory §7 conventions).
 #include "creep_signature/smoothing.hpp"
 #include "creep_signature/synthetic.hpp"
 

@@ -1,4 +1,4 @@
-// Multistage analysis (stress dependence, physics.md 7.2), --require specs and the JSON
+// Multistage analysis (stress dependence, theory §7.2), --require specs and the JSON
 // verdict structure.
 #include "creep_signature/report.hpp"
 #include "helpers.hpp"

@@ -1,6 +1,6 @@
-// Flat-joint contact model (physics.md 3): strengths, bending, rocking, partial opening,
+// Flat-joint contact model (theory §3): strengths, bending, rocking, partial opening,
 // energies, RPT creep, i/j swap, robustness. Expected numbers come from the physics
-// (closed forms, invariants, the golden relaxation values of physics.md 1.6.4), not from
+// (closed forms, invariants, the golden relaxation values of theory §1.6.4), not from
 // the code's own output.
 #include <doctest/doctest.h>
 
@@ -33,7 +33,7 @@ using fj3_24 = flat_joint_model<3, 2, 4, no_rpt>;
 
 namespace {
 
-/// Expected centroid offset of element e (physics.md 3.2), in the frame (t) or (s, t).
+/// Expected centroid offset of element e (theory §3.2), in the frame (t) or (s, t).
 template <class Law>
 void expected_centroid(int e, double r, double& x1, double& x2) {
   if constexpr (Law::dim == 2) {
@@ -313,7 +313,7 @@ TEST_CASE("a fully broken 2D interface in compression rocks about its edge: |M| 
   }
 }
 
-TEST_CASE("2D partially open unbonded elements match the closed forms of physics.md 3.4") {
+TEST_CASE("2D partially open unbonded elements match the closed forms of theory §3.4") {
   using law = flat_joint_model<2, 3, 1, no_rpt>;
   auto p = fjt::params<law>();
   const auto k0 = fjt::kin<2>();
@@ -331,7 +331,7 @@ TEST_CASE("2D partially open unbonded elements match the closed forms of physics
     double m_sum = 0.0;
     for (int e = 0; e < 3; ++e) {
       const double a = -r + e * 2.0 * r / 3.0, b = a + 2.0 * r / 3.0;
-      // Compressed sub-interval [c, d]: theta xi > g_s (physics.md 3.4).
+      // Compressed sub-interval [c, d]: theta xi > g_s (theory §3.4).
       double c = a, d = b;
       bool empty = false;
       if (th > 0.0) {
@@ -400,7 +400,7 @@ TEST_CASE("gapped and slit interfaces: no tension, closing gap, deletion") {
 }
 
 TEST_CASE("creep of an unbonded element equals the exact RPT relaxation (golden values)") {
-  // physics.md 1.6.4 golden values: slate, k_s = 2e10 N/m, F_n = 3.3e4 N.
+  // theory §1.6.4 golden values: slate, k_s = 2e10 N/m, F_n = 3.3e4 N.
   const double fn = 3.3e4, ksa = 2e10;
   auto run = [&](auto load_tag, auto creep_tag, rpt_scope scope) {
     using loader = decltype(load_tag);

@@ -1,4 +1,4 @@
-// Flat-joint contact model, 3D specifics (physics.md 3.2-3.5, 3.8): partial-opening
+// Flat-joint contact model, 3D specifics (theory §3.2-3.5, 3.8): partial-opening
 // quadrature against closed forms and brute force, quadrature convergence, objectivity
 // under rigid rotation, twist resistance from element centroids.
 #include <doctest/doctest.h>
@@ -236,7 +236,7 @@ TEST_CASE("a loaded bonded 3D interface keeps |F| and |M| under a rigid rotation
 }
 
 TEST_CASE("twist is resisted by element shear forces at the centroids") {
-  // M_t = -k_s theta_t sum_e A_e rho_e^2 with rho_e from physics.md 3.2; zero if N_alpha = 1.
+  // M_t = -k_s theta_t sum_e A_e rho_e^2 with rho_e from theory §3.2; zero if N_alpha = 1.
   auto check_twist = [](auto law_tag) {
     using law = decltype(law_tag);
     auto p = fjt::params<law>();

@@ -18,7 +18,7 @@ inline double rel(double a, double b) {
   return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
 }
 
-/// Interface area and bending moment of inertia from physics.md 3.2 (t = 1 in 2D).
+/// Interface area and bending moment of inertia from theory §3.2 (t = 1 in 2D).
 template <int D>
 double area_of(double r) {
   return D == 2 ? 2.0 * r : pi * r * r;

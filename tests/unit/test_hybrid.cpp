@@ -1,4 +1,4 @@
-// Hybrid dispatch and state storage (physics.md 4; design.md 4): dispatching through a model
+// Hybrid dispatch and state storage (theory §4; docs/hybrid.md): dispatching through a model
 // id must be bit-identical to calling the law directly, for every law of the set, through
 // the tagged record, the dispatch callback and the per-law pools; bad ids are errors.
 #include <doctest/doctest.h>

@@ -1,4 +1,4 @@
-// Hybrid assignment policies (physics.md 4): the pair-hash draw and the exact fraction by
+// Hybrid assignment policies (theory §4): the pair-hash draw and the exact fraction by
 // seeded shuffle, against binomial statistics, published generator outputs and invariances.
 #include <doctest/doctest.h>
 

@@ -1,4 +1,4 @@
-// Contact kinematics builders and the shear-frame rotation (physics.md 2.1, 2.4).
+// Contact kinematics builders and the shear-frame rotation (theory §2.1, 2.4).
 #include <doctest/doctest.h>
 
 #include "rptdem/core/kinematics_builders.hpp"

@@ -1,4 +1,4 @@
-// RPT kinetics against physics.md 1.4-1.6: constants, the exact relaxation, step-size
+// RPT kinetics against theory §1.4-1.6: constants, the exact relaxation, step-size
 // independence, the time-scale identity, the inverse law, and overflow safety.
 #include <doctest/doctest.h>
 
@@ -12,7 +12,7 @@
 using namespace rptdem;
 
 namespace {
-// The closed form of physics.md 1.6.4 in its textbook tanh form, evaluated only where it
+// The closed form of theory §1.6.4 in its textbook tanh form, evaluated only where it
 // does not saturate (beta m < 15): a reference independent of the u-form implementation.
 double closed_form_m(double beta, double m0, double c) {
   return 2.0 / beta * std::atanh(std::tanh(0.5 * beta * m0) * std::exp(-c));
@@ -29,7 +29,7 @@ TEST_CASE("Eyring alpha and beta reproduce Table 1 to 5 significant digits") {
   CHECK(rel(p.beta, 34.59925) < 5e-6);
 }
 
-TEST_CASE("forward law table of physics.md 1.4") {
+TEST_CASE("forward law table of theory §1.4") {
   const auto s = presets::slate();
   const auto p = presets::pseudo_rock();
   CHECK(rel(sinh_law::rate(s, 0.5), 3.052e-07) < 5e-4);
@@ -43,8 +43,8 @@ TEST_CASE("forward law table of physics.md 1.4") {
   CHECK(rel(sinh_law::log_rate(s, 0.7), std::log(5.064e-04)) < 1e-3);
 }
 
-TEST_CASE("golden relaxation table of physics.md 1.6.4 to 1e-12") {
-  // The table was computed from the rounded alpha and beta printed in physics.md 1.4.
+TEST_CASE("golden relaxation table of theory §1.6.4 to 1e-12") {
+  // The table was computed from the rounded alpha and beta printed in theory §1.4.
   rpt_params slate;
   slate.alpha = 5.44246e-15;
   slate.beta = 37.07063;
@@ -192,7 +192,7 @@ TEST_CASE("no NaN or infinity for extreme finite input") {
   CHECK(std::isfinite(sinh_law::relax(p, 1e6, 1e-300)));
 }
 
-TEST_CASE("inverse law matches the table of physics.md 1.5 and inverts the forward law") {
+TEST_CASE("inverse law matches the table of theory §1.5 and inverts the forward law") {
   const auto s = presets::slate();
   const auto ps = presets::pseudo_rock();
   CHECK(sinh_law::inverse(s, 1e-12) == doctest::Approx(0.1593).epsilon(5e-4));

@@ -1,4 +1,4 @@
-// Linear Model (physics.md 2) against analytic results and invariants.
+// Linear Model (theory §2) against analytic results and invariants.
 #include <doctest/doctest.h>
 
 #include "rptdem/contact/linear.hpp"

@@ -1,5 +1,5 @@
 // engine/box.hpp: a rectangular box of 2 Dim walls, each its own wall group, so every face
-// can be a platen, a lateral servo or fixed (physics.md 5.4, 5.5). Face order: x-, x+, y-,
+// can be a platen, a lateral servo or fixed (theory §5.4, 5.5). Face order: x-, x+, y-,
 // y+ (, z-, z+); normals point into the box; the loading sign of a face is +1 on the low
 // face and -1 on the high face (moving inward compresses).
 #pragma once
@@ -68,7 +68,7 @@ struct box {
   double axis_stress(const Sim& s, int a) const {
     return 0.5 * (stress(s, 2 * a) + stress(s, 2 * a + 1));
   }
-  /// Strain along axis a, compression positive: (L0 - L) / L0 (physics.md 5.5).
+  /// Strain along axis a, compression positive: (L0 - L) / L0 (theory §5.5).
   template <class Sim>
   double strain(const Sim& s, int a) const {
     return (size0[a] - size(s)[a]) / size0[a];

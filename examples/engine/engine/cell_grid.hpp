@@ -1,4 +1,4 @@
-// engine/cell_grid.hpp: neighbour pairs by a cell grid with a Verlet skin (design.md 5).
+// engine/cell_grid.hpp: neighbour pairs by a cell grid with a Verlet skin (docs/engine.md).
 // Pairs (i < j) with gap < cutoff are listed sorted by (i, j) whatever the thread count:
 // a count pass and a fill pass write disjoint slices, and each slice is sorted by j.
 // Periodic axes are supported (image codes), so the engine can run the LAMMPS benchmark

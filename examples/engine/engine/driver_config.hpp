@@ -39,7 +39,7 @@ struct bound_key_defaults {
 /// and the driver's own keys are the driver's to declare.
 inline void declare_bound_keys(io::schema& s, const bound_key_defaults& d) {
   using namespace io::checks;
-  // Specimen and genesis (physics.md 6(a), 5.6 step 1).
+  // Specimen and genesis (theory §6(a), 5.6 step 1).
   s.real("sample.r_min", 2.5e-4, "m", "smallest grain radius", positive());
   s.real("sample.r_max", 4.15e-4, "m", "largest grain radius", positive());
   s.real("sample.porosity", 0.16, "-", "target porosity of the radius expansion", in_range(0.05, 0.9));
@@ -48,7 +48,7 @@ inline void declare_bound_keys(io::schema& s, const bound_key_defaults& d) {
   s.real("sample.sigma0", 1e5, "Pa", "isotropic stress of equilibration before installation", positive());
   s.integer("sample.grow_steps", d.grow_steps, "-", "steps of the radius expansion", positive());
   s.integer("sample.settle_max", d.settle_max, "-", "step limit of each genesis equilibration", positive());
-  // Contact laws (physics.md 2, 3, 4).
+  // Contact laws (theory §2, 3, 4).
   s.real("lm.emod", d.lm_emod, "Pa", "LM effective modulus E*", positive());
   s.real("lm.kratio", 2.0, "-", "LM stiffness ratio kn/ks", positive());
   s.real("lm.mu", 0.6, "-", "LM Coulomb friction coefficient", non_negative());
@@ -67,7 +67,7 @@ inline void declare_bound_keys(io::schema& s, const bound_key_defaults& d) {
   s.real("hybrid.phi_bonded", 0.9, "-", "bonded share of the FJ interfaces", in_range(0.0, 1.0));
   s.real("hybrid.phi_gapped", 0.0, "-", "gapped share of the FJ interfaces", in_range(0.0, 1.0));
   s.string("rpt.material", "slate", "RPT parameter set (paper Table 1)", one_of({"slate", "pseudo_rock"}));
-  // Host and clocks (physics.md 1.6.5, 1.6.8, 5.2, 5.3).
+  // Host and clocks (theory §1.6.5, 1.6.8, 5.2, 5.3).
   s.real("host.kappa", d.kappa, "-", d.kappa_doc, positive());
   s.real("host.lab_map", d.lab_map, "-", d.lab_map_doc, positive());
   s.real("host.damping", 0.7, "-", "PFC local damping", in_range(0.0, 1.0));

@@ -1,4 +1,4 @@
-// engine/genesis.hpp: sample genesis by radius expansion in a box of walls (physics.md 5.6
+// engine/genesis.hpp: sample genesis by radius expansion in a box of walls (theory §5.6
 // step 1, 3.9): grains of uniform radius distribution [r_min, r_max] are placed at random
 // with radii shrunk so the assembly is loose; the radii are grown to their final values
 // over `grow_steps` (target porosity reached in the box), then every face is servo-held at

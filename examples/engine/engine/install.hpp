@@ -1,4 +1,4 @@
-// engine/install.hpp: installation of the bonded material after genesis (physics.md 3.9, 4):
+// engine/install.hpp: installation of the bonded material after genesis (theory §3.9, 4):
 // every grain pair with contact gap g_c <= g_i gets a contact; the hybrid assignment
 // (rptdem/hybrid/assignment.hpp, exact fraction or pair hash, LM fraction and seed from the
 // config) chooses LM or flat joint; a flat joint's type (bonded / gapped / slit with
@@ -24,7 +24,7 @@ namespace rptdem::engine {
 
 struct install_spec {
   double gap = 0.0;              ///< installation gap g_i [m]
-  double lm_fraction = 0.1;      ///< r_LM [-] (physics.md 4)
+  double lm_fraction = 0.1;      ///< r_LM [-] (theory §4)
   std::uint64_t seed = 1;        ///< seed of the assignment and of the draws
   bool exact_fraction = true;    ///< exact fraction by seeded shuffle, else pair-hash draws
   double phi_bonded = 0.9;       ///< phi_B [-]

@@ -1,4 +1,4 @@
-// engine/kappa_adapt.hpp: an adaptive RPT time scale kappa for a creep stage. physics.md 1.6.5
+// engine/kappa_adapt.hpp: an adaptive RPT time scale kappa for a creep stage. theory §1.6.5
 // maps DEM time to RPT time by dt_RPT = kappa dt_DEM, an identity only while the assembly is
 // quasi-static; 5.6 item 5 says what to do when it is not: "R_u < 1e-3 outside tertiary creep;
 // if not, reduce kappa". A fixed kappa large enough for a slow stage makes a fast one (late
@@ -34,7 +34,7 @@ struct kappa_adapt {
   std::uint64_t sample_every = 10; ///< steps between utilisation samples [-]
   double lag_fraction = 0.0;       ///< > 0 enables the lag cap: relaxation / hold time [-]
   double relax_time = 0.0;         ///< mechanical time the assembly needs to follow a change [s]
-  /// Quasi-static utilisation, > 1 means too fast. Empty: R_u / 1e-3 (physics.md 5.6).
+  /// Quasi-static utilisation, > 1 means too fast. Empty: R_u / 1e-3 (theory §5.6).
   std::function<double(const Sim&)> utilisation;
 
   bool enabled() const { return kappa_max > 0.0; }

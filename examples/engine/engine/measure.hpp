@@ -1,4 +1,4 @@
-// engine/measure.hpp: measurements of physics.md 5.5-5.6 beyond the walls' own stresses:
+// engine/measure.hpp: measurements of theory §5.5-5.6 beyond the walls' own stresses:
 // measurement regions (circle / sphere: stress tensor sigma_ij = (1/V) sum F_c,i L_c,j over
 // contacts whose point lies inside, compression positive; porosity from exact grain-region
 // intersection volumes; coordination number; homogeneous strain from grain displacements),
@@ -76,7 +76,7 @@ region_result<Sim::dim> measure_region(const Sim& s, const vec<Sim::dim>& centre
   return out;
 }
 
-/// Homogeneous strain of a region from grain motion (physics.md 5.5: least-squares
+/// Homogeneous strain of a region from grain motion (theory §5.5: least-squares
 /// displacement gradient of the grains inside, here on displacements since a reference
 /// state rather than integrated velocities): fits u_i = G (x0_i - mean x0) + mean u over the
 /// grains whose reference centre lies within `radius` of `centre`, and returns
@@ -111,7 +111,7 @@ Eigen::Matrix<double, Sim::dim, Sim::dim> region_strain(const Sim& s, const std:
   return -0.5 * (g + g.transpose());
 }
 
-/// Gauge particles: tagged grains whose reference positions are kept (physics.md 5.5).
+/// Gauge particles: tagged grains whose reference positions are kept (theory §5.5).
 template <int Dim>
 struct gauges {
   std::vector<std::uint64_t> ids;   ///< stable particle ids

@@ -1,4 +1,4 @@
-// engine/particles.hpp: the grains as a structure of arrays (design.md 5). Discs of unit
+// engine/particles.hpp: the grains as a structure of arrays (docs/engine.md). Discs of unit
 // thickness in 2D, spheres in 3D. Index order is the deterministic order of every loop.
 #pragma once
 

@@ -1,4 +1,4 @@
-// engine/protocol.hpp: a loading protocol as a list of stages (physics.md 5.6): each stage
+// engine/protocol.hpp: a loading protocol as a list of stages (theory §5.6): each stage
 // sets how wall-group axes are driven (fixed, velocity, stress servo), ramps servo targets
 // over a fraction of the stage and holds them, and ends after a step count, an RPT-time or
 // lab-time duration (1.6.8: steps = t_RPT / (kappa dt)), or when the assembly is static.
@@ -37,7 +37,7 @@ struct stage {
   double duration_rpt = 0.0;        ///< > 0: run this long in RPT time [s]
   double duration_lab = 0.0;        ///< > 0: run this long in lab time [s]
   bool until_static = false;        ///< end when R_u < static_ratio (checked every check_every)
-  double static_ratio = 1e-3;       ///< R_u threshold (physics.md 5.6) [-]
+  double static_ratio = 1e-3;       ///< R_u threshold (theory §5.6) [-]
   double static_ke = 0.0;           ///< > 0: also require kinetic energy below this [J]
   std::uint64_t check_every = 100;
   std::uint64_t max_steps = 0;      ///< safety limit for until_static stages (0 = none)

@@ -1,6 +1,6 @@
 // engine/rate_watch.hpp: the on-line strain rate of a creep stage and the rate criterion of
-// creep failure, physics.md 5.6 step 4(i): "strain rate > 100 x minimum stage rate and still
-// accelerating". The rate is the secant over a trailing window in lab time (physics.md 7 smooths
+// creep failure, theory §5.6 step 4(i): "strain rate > 100 x minimum stage rate and still
+// accelerating". The rate is the secant over a trailing window in lab time (theory §7 smooths
 // over 2 % of the stage duration). A burst of bond breaks is a step in strain, so the secant
 // over it is a plateau one window long that then falls; a tertiary keeps rising. Hence the
 // criterion: above factor x the minimum for at least one full window, and still rising. In a

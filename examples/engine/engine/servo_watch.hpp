@@ -1,4 +1,4 @@
-// engine/servo_watch.hpp: the servo criterion of creep failure, physics.md 5.6 step 4(ii)
+// engine/servo_watch.hpp: the servo criterion of creep failure, theory §5.6 step 4(ii)
 // and 5.4: the servo cannot hold the stage load. Once the stress has reached `ratio` x the
 // target, the lab time it then spends below that level is summed; the stage has failed when
 // the sum exceeds `limit`. Lab time, not steps: with an adaptive kappa one step is anything

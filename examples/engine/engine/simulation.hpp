@@ -1,4 +1,4 @@
-// engine/simulation.hpp: the DEM host loop (physics.md 5.1) over grains, walls and
+// engine/simulation.hpp: the DEM host loop (theory §5.1) over grains, walls and
 // persistent contacts carrying each law's state, with a hybrid set of laws
 // (rptdem::hybrid<Laws...>; law 0 is the default law: new contacts and all ball-wall
 // contacts). The engine asks the laws only through the host contract
@@ -34,7 +34,7 @@
 
 namespace rptdem::engine {
 
-/// Host settings (physics.md Appendix A, HostParams).
+/// Host settings (theory §5.1-5.3).
 template <int Dim>
 struct host_settings {
   double local_damping = 0.7;   ///< alpha_d of PFC local damping, per DOF [-] (5.2)
@@ -71,7 +71,7 @@ struct wall_contact {
   std::uint8_t active = 0;
 };
 
-/// A bonded element breakage (physics.md 5.5).
+/// A bonded element breakage (theory §5.5).
 template <int Dim>
 struct crack_event {
   double t_mech = 0.0, t_rpt = 0.0;
@@ -81,7 +81,7 @@ struct crack_event {
   std::uint8_t count = 0;  ///< elements of this mode that broke at once
 };
 
-/// Energies summed over contacts (physics.md 2.7): strain is a value, the others totals.
+/// Energies summed over contacts (theory §2.7): strain is a value, the others totals.
 struct energy_totals {
   double strain = 0.0, slip = 0.0, creep = 0.0, dashpot = 0.0;
 };
@@ -310,7 +310,7 @@ class simulation {
     return s[0];
   }
 
-  /// R_u = mean |sum F_b| / mean |F_c| (physics.md 5.6); 0 when no contact carries force.
+  /// R_u = mean |sum F_b| / mean |F_c| (theory §5.6); 0 when no contact carries force.
   double unbalanced_ratio() const {
     if (active_contacts == 0 || P.size() == 0) return 0.0;
     const auto s = fixed_order_sum<1>(P.size(), [&](std::size_t i, std::array<double, 1>& a) {
@@ -358,7 +358,7 @@ class simulation {
     return kin;
   }
 
-  /// Time step from the stiffness criterion of physics.md 5.3, over the contacts that can
+  /// Time step from the stiffness criterion of theory §5.3, over the contacts that can
   /// load before the next neighbour check (all listed contacts), times dt_safety.
   void update_time_step() {
     if (settings.dt_fixed > 0.0) {
@@ -439,7 +439,7 @@ class simulation {
   }
 
   /// Pairs with gap <= gap_max become contacts of the law `assign(c)` returns, their
-  /// state made by `make(I, contact index, kinematics)` (installation, physics.md 3.9 / 4).
+  /// state made by `make(I, contact index, kinematics)` (installation, theory §3.9 / 4).
   /// Existing states of pairs assigned law 0 are kept. Installed contacts of laws that
   /// outlive the neighbour list are kept beyond it until their law lets them go.
   template <class Assign, class Make>

@@ -1,5 +1,5 @@
 // engine/walls.hpp: rigid walls (lines in 2D, planes in 3D, optionally bounded) grouped into
-// rigid wall groups that move at a set velocity or by a stress servo (physics.md 5.4):
+// rigid wall groups that move at a set velocity or by a stress servo (theory §5.4):
 //   v = s G (sigma_target - sigma_meas),  G = alpha_s A / (k_e dt),  |v| <= v_max
 // where sigma_meas is the force the grains exert against the direction of motion per area,
 // s the sign of the axis direction that compresses the sample and k_e the stiffness of the
@@ -98,7 +98,7 @@ struct wall_group {
     return -c.sign * force[a] / c.area;
   }
 
-  /// Velocities for the coming step from the last step's forces (physics.md 5.4).
+  /// Velocities for the coming step from the last step's forces (theory §5.4).
   void update_velocity(double dt) {
     for (int a = 0; a < Dim; ++a) {
       const auto& c = axis[static_cast<std::size_t>(a)];

@@ -1,4 +1,4 @@
-// io/history.hpp: the CSV history, the primary result of a run (physics.md 5.5: recorded at
+// io/history.hpp: the CSV history, the primary result of a run (theory §5.5: recorded at
 // least every N_rec cycles and at stage boundaries).
 //
 // Format: one header line of column names, then one line per record, comma separated, no

@@ -7,7 +7,7 @@
 //  * contacts / bonds: lines between points (usually the two particle centres), with cell
 //    fields (force, state, damage, ...), one value (or vector) per line.
 // Vectors are always written with 3 components (2D padded with z = 0) so ParaView treats them
-// as vectors; 2D spins and moments are scalars (physics.md convention 0).
+// as vectors; 2D spins and moments are scalars (docs/theory.md convention 0).
 //
 //     auto p = rptdem::io::particles_polydata(rptdem::io::flatten(pos, 2), 2);
 //     p.add_point_scalar("radius", radius);

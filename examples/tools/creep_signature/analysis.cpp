@@ -1,5 +1,5 @@
-// creep_signature/analysis.cpp: see analysis.hpp. Criteria: physics.md 7.2; failure:
-// physics.md 5.6 item 4 and 5.4 (servo).
+// creep_signature/analysis.cpp: see analysis.hpp. Criteria: theory §7.2; failure:
+// theory §5.6 item 4 and 5.4 (servo).
 #include "creep_signature/analysis.hpp"
 
 #include "creep_signature/smoothing.hpp"
@@ -158,7 +158,7 @@ rate_view make_view(const series& s, const analysis_options& opt) {
   return v;
 }
 
-// physics.md 5.6 4(i): rate above divergence_factor * minimum, after the minimum, and still
+// theory §5.6 4(i): rate above divergence_factor * minimum, after the minimum, and still
 // accelerating. Returns the first such grid time, or NaN.
 double divergence_time(const rate_view& v, const analysis_options& opt) {
   if (!(v.rate_min > 0.0)) return nan;

@@ -1,7 +1,7 @@
-// creep_signature/analysis.hpp: per-stage creep signatures of physics.md 7.2 (primary,
+// creep_signature/analysis.hpp: per-stage creep signatures of theory §7.2 (primary,
 // secondary, tertiary, failure, crack burst, damage-strain correlation) and the stress
 // dependence across stages, from a history (history.hpp). Failure criteria follow
-// physics.md 5.6 item 4 and the servo criterion of 5.4.
+// theory §5.6 item 4 and the servo criterion of 5.4.
 //
 // Every stage is analysed on its own clock: T_k is the stage's data span (first row to last
 // row, or to failure), the smoothing window is window_fraction * T_k, and all criteria are
@@ -18,7 +18,7 @@
 
 namespace rptdem::tools {
 
-/// Thresholds (physics.md 7.2 [PROPOSED] values as defaults) and numerical choices.
+/// Thresholds (theory §7.2 [PROPOSED] values as defaults) and numerical choices.
 struct analysis_options {
   double window_fraction = 0.02;       ///< [-] moving-average window / T_k (full width)
   double primary_early = 0.05;         ///< [-] early time of the primary ratio / T_k
@@ -29,7 +29,7 @@ struct analysis_options {
   double tertiary_rise_min = 10.0;     ///< [-] rate at failure / stage minimum at least
   double tertiary_tail = 0.1;          ///< [-] accelerating over this last part of t_f
   double monotone_tolerance = 0.05;    ///< [-] allowed counter-trend, fraction of the rate scale
-  double divergence_factor = 100.0;    ///< [-] physics.md 5.6 4(i): rate > this * minimum
+  double divergence_factor = 100.0;    ///< [-] theory §5.6 4(i): rate > this * minimum
   double failure_strain = std::numeric_limits<double>::infinity();  ///< [-] 5.6 4(iii)
   double servo_ratio = 0.9;            ///< [-] 5.4: stress below this * target...
   double servo_time_fraction = 0.01;   ///< [-] ...for longer than this * T_k is failure
@@ -168,7 +168,7 @@ double load_on_time(const stage_rows& s, double hold_tolerance);
 /// NaN when static_ratio is 0, the column is missing, or no row in the interval qualifies.
 double settled_time(const stage_rows& s, double t_from, double t_to, double static_ratio);
 
-/// The stress dependence (physics.md 7.2 (i), (ii)) over the analysed stages whose ids are in
+/// The stress dependence (theory §7.2 (i), (ii)) over the analysed stages whose ids are in
 /// `only` (every stage when empty): the least-squares line of ln(rate_min) against stress
 /// and whether creep strain increases with stress (unfailed stages).
 stress_dependence_result stress_dependence(const std::vector<stage_result>& stages,

@@ -1,5 +1,5 @@
 // creep_signature/history.hpp: reading a history CSV into the columns the checker needs.
-// The CSV is the primary artefact of every case (design.md 5); its columns are named on the
+// The CSV is the primary artefact of every case (docs/engine.md); its columns are named on the
 // command line, so every lookup failure must name the column it could not find.
 #pragma once
 

@@ -2,7 +2,7 @@
 // Grammar: SIGNATURE[:STAGES], SIGNATURE = [no-]primary | secondary | tertiary | failure |
 // crack-burst | damage-correlation (per stage; STAGES required) or [no-]stress-dependence |
 // creep-strain-increasing (across stages; without STAGES over every stage, with STAGES over
-// those: physics.md 7.2 asks the fit "over >= 3 stages"). STAGES = comma list of N, N-M,
+// those: theory §7.2 asks the fit "over >= 3 stages"). STAGES = comma list of N, N-M,
 // first, last, all (stage ids of the stage column). Example: primary:0-3 tertiary:4
 // failure:last no-failure:0-3 stress-dependence:1-3.
 #pragma once

@@ -1,4 +1,4 @@
-// creep_signature/smoothing.hpp: the time-based moving window of physics.md 7 and the
+// creep_signature/smoothing.hpp: the time-based moving window of theory §7 and the
 // strain rate by central differences on the smoothed history.
 // Time-based: the window holds the piecewise-linear interpolant of the samples over
 // [t-h, t+h], not the samples that fall in it, so uneven sampling does not weight dense

@@ -1,6 +1,6 @@
 // creep_signature/synthetic.hpp: analytic creep curves (strain and its exact rate as
 // functions of the time since stage start) for tests and the CLI fixture generator.
-// - log_primary: eps = a ln(1 + t/tau), log-time primary creep (physics.md 7.3, Pusch 1984)
+// - log_primary: eps = a ln(1 + t/tau), log-time primary creep (theory §7.3, Pusch 1984)
 // - burgers:     eps = a (1 - exp(-t/tau)) + b t, Kelvin (primary) + dashpot (secondary)
 // - three_stage: eps = a ln(1 + t/tau) + b t + c ((t_f - t)^-p - t_f^-p), diverging at t_f
 // - linear:      eps = b t, steady creep only

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Time-map convergence (issue 5 item 8; physics.md 1.6.5, 1.6.8): the same stages run with
+# Time-map convergence (theory §1.6.5, 1.6.8, 7.2.0): the same stages run with
 # the adaptive kappa of the holds bounded by [KMIN, K] and by [KMIN / 4, K / 4]
 # (kappa.hold_min, kappa.hold_max), the ramps' kappa (kappa.ramp), the controller's
 # quasi-static limits (R_u, servo error; both about proportional to kappa) and its lag cap (creep.lag_fraction; the cap is proportional to it) divided by 4 too,

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sensitivity of creep strain to the LM fraction (issue 5 item 3; physics.md 4, 7.2
+# Sensitivity of creep strain to the LM fraction (theory §4, 7.2
 # "model-control trends"): one single-stage creep run (the calibration UCCT) per LM fraction
 # r_LM in {0, 0.05, 0.10, 0.20, 0.30}, all at the same absolute stage stress, so only the
 # law assignment changes. Writes OUT/lm_sweep.csv (r_LM, creep strain, instantaneous strain,

@@ -1,7 +1,7 @@
 // rptdem/contact/flat_joint.hpp: the flat-joint contact model (FJCM) with RPT creep, 2D
-// and 3D, after Itasca PFC "flatjoint" (Potyondy 2012) as specified in physics.md 3.
+// and 3D, after Itasca PFC "flatjoint" (Potyondy 2012) as specified in theory §3.
 //
-// Source: physics.md 3.1-3.12 (and 1.6 for the RPT coupling, 2.1 for the kinematics):
+// Source: theory §3.1-3.12 (and 1.6 for the RPT coupling, 2.1 for the kinematics):
 //   geometry (3.2):  R = lambda r-bar or set; 2D N_r segments, 3D N_r rings x N_alpha sectors
 //   kinematics(3.4): g_s = g_c - g_c0 + g_init; theta_b <- rot(theta_b) + d theta_b;
 //                    theta_t += d theta . n;  g(x) = g_s + (theta_b x x).n  (2D g_s - theta_b xi)
@@ -35,7 +35,7 @@
 
 namespace rptdem {
 
-/// One element breakage, as data (physics.md 3.6 step 3).
+/// One element breakage, as data (theory §3.6 step 3).
 template <int Dim>
 struct flat_joint_break {
   int element = -1;                      ///< element index (layout of flat_joint_geometry.hpp)
@@ -58,11 +58,11 @@ struct flat_joint_result {
   int break_count = 0;                        ///< valid entries in breaks
   std::array<flat_joint_break<Dim>, Ne> breaks{};
   /// All elements unbonded, g_c > g_i and every element gap > 0: the host may delete the
-  /// contact (a later re-contact is an LM contact, physics.md 3.10).
+  /// contact (a later re-contact is an LM contact, theory §3.10).
   bool deletable = false;
 };
 
-/// Stiffnesses of an interface for the host's critical time step (physics.md 3.11).
+/// Stiffnesses of an interface for the host's critical time step (theory §3.11).
 struct flat_joint_stiffness {
   double kn;      ///< k_n A [N/m]
   double ks;      ///< k_s A [N/m]

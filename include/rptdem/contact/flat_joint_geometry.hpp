@@ -1,5 +1,5 @@
 // rptdem/contact/flat_joint_geometry.hpp: the element layout of a flat-joint interface and
-// its area moments (physics.md 3.2, 3.4).
+// its area moments (theory §3.2, 3.4).
 //
 // 2D: a segment xi in [-R, R] along t = z x n, thickness t = 1 m, N_r equal elements
 //     [a_e, b_e]:  A_e = (b - a) t,  S_e = t (b^2 - a^2)/2,  I_e = t (b^3 - a^3)/3
@@ -123,7 +123,7 @@ struct layout {
   }
 };
 
-/// Whole-interface area moments [m^2, m^4] (physics.md 3.2).
+/// Whole-interface area moments [m^2, m^4] (theory §3.2).
 template <int Dim>
 struct interface_moments {
   double area;  ///< A

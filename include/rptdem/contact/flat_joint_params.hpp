@@ -1,7 +1,7 @@
 // rptdem/contact/flat_joint_params.hpp: the material parameters of the flat-joint contact
 // model (FJCM) and the per-interface installation values a host hands to initial().
 //
-// Source: physics.md 3.2 (radius), 3.3 (stiffness per area k_n = E*/L, k_s = k_n/kappa*),
+// Source: theory §3.2 (radius), 3.3 (stiffness per area k_n = E*/L, k_s = k_n/kappa*),
 // 3.6 (strengths, residual mode), 3.7 (friction), 3.9 (types, installation gap), 3.12 (RPT
 // scope), Appendix A (FlatJointParams). Stochastic strengths and type fractions are the
 // host's business: it draws sigma_c, c and the type per interface from its seeded
@@ -16,7 +16,7 @@
 
 namespace rptdem {
 
-/// Microstructural type of an interface at installation (physics.md 3.9).
+/// Microstructural type of an interface at installation (theory §3.9).
 enum class fj_interface : std::uint8_t {
   bonded = 0,  ///< every element bonded, stress-free at installation
   slit = 1,    ///< every element unbonded, touching (frictional, no tension)
@@ -31,7 +31,7 @@ enum class fj_residual : std::uint8_t {
 };
 inline constexpr int fj_residual_count = 2;
 
-/// Where RPT acts in a flat joint (physics.md 3.12).
+/// Where RPT acts in a flat joint (theory §3.12).
 enum class rpt_scope : std::uint8_t {
   element = 0,  ///< every unbonded compressed element is its own frictional unit (default)
   contact = 1,  ///< one unit per contact: m = |sum F_s| / sum F_n over unbonded elements
@@ -110,7 +110,7 @@ struct flat_joint_params_base {
   }
 };
 
-/// The values one interface is installed with (physics.md 3.9). The host fills them from its
+/// The values one interface is installed with (theory §3.9). The host fills them from its
 /// seeded draws; default_install() gives the params' means.
 template <int Dim>
 struct flat_joint_install {

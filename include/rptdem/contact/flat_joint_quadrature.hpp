@@ -1,5 +1,5 @@
 // rptdem/contact/flat_joint_quadrature.hpp: pressure resultants of one flat-joint element
-// for a linear gap field (physics.md 3.4).
+// for a linear gap field (theory §3.4).
 //
 // An element carries the pressure p = -k_n g (bonded: tension allowed) or
 // p = k_n max(-g, 0) (unbonded: no tension), g linear over the interface. Resultants:
@@ -115,7 +115,7 @@ inline resultant2 bonded_segment(double a, double b, double gs, double theta, do
   return linear_segment(a, b, kn * (theta * a - gs), kn * (theta * b - gs), kn, t);
 }
 
-/// 2D unbonded element: p = k_n max(-g, 0), exact partial opening (physics.md 3.4).
+/// 2D unbonded element: p = k_n max(-g, 0), exact partial opening (theory §3.4).
 inline resultant2 unbonded_segment(double a, double b, double gs, double theta, double kn,
                                    double t) {
   double c = a, d = b;
@@ -174,7 +174,7 @@ inline void linear_range(const sector& e, double r1, double r2, double ws, doubl
   linear_range(e, r1, r2, ws, wt, norm2(ws, wt), std::atan2(wt, ws), lo, hi);
 }
 
-/// 3D unbonded element, p = k_n max(-g, 0) (physics.md 3.4): closed forms when closed
+/// 3D unbonded element, p = k_n max(-g, 0) (theory §3.4): closed forms when closed
 /// everywhere, zero when open everywhere, otherwise the split quadrature described above.
 inline resultant3 unbonded_sector(const sector& e, double radius, double gs, double ws,
                                   double wt, double kn, int n) {

@@ -1,5 +1,5 @@
 // rptdem/contact/flat_joint_state.hpp: the per-contact state of a flat joint, owned by the
-// host (physics.md 3.3), and its raw-storage traits (pack/unpack, i/j swap rule).
+// host (theory §3.3), and its raw-storage traits (pack/unpack, i/j swap rule).
 //
 // In-plane quantities of a 3D interface (element shear forces, the bend rotation) are kept
 // as components in the interface frame (s, t = n x s). The frame is carried from step to

@@ -1,9 +1,9 @@
 // rptdem/contact/linear.hpp: the PFC-style Linear Model (LM) with RPT creep, 2D and 3D.
 //
-// Source: physics.md section 2 (Itasca PFC "linear" contact model: linear elastic,
+// Source: theory §2 (Itasca PFC "linear" contact model: linear elastic,
 // no-tension, Coulomb-frictional springs with optional viscous dashpots in parallel; the
 // Cundall-Strack incremental shear law written in the spec's conventions), with the RPT hook
-// of physics.md 1.6.3-1.6.4 applied to the spring shear force after the Coulomb cap.
+// of theory §1.6.3-1.6.4 applied to the spring shear force after the Coulomb cap.
 //   normal  (2.3): F_n = k_n max(-g_s, 0)  or  F_n <- max(F_n - k_n dd_n, 0)
 //   shear   (2.4): F_s <- rot(F_s) - k_s dd_s ;  |F_s| <= mu F_n
 //   RPT   (1.6.4): F_s <- (m1/m0) F_s,  m = |F_s|/F_n, exact for any step
@@ -186,7 +186,7 @@ struct linear_model {
       r.events |= contact_event::crept;
     }
 
-    // Dashpots (physics.md 2.5).
+    // Dashpots (theory §2.5).
     double fnd = 0.0;
     vec<Dim> fsd = vec<Dim>::Zero();
     if (p.beta_n > 0.0 || p.beta_s > 0.0) {

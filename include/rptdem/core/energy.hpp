@@ -1,4 +1,4 @@
-// rptdem/core/energy.hpp: per-call energy bookkeeping of a contact (physics.md 2.7).
+// rptdem/core/energy.hpp: per-call energy bookkeeping of a contact (theory §2.7).
 // Stored energy is a value of the new state; dissipations are this step's increments, so
 // the host sums them (the law keeps no running totals of its own).
 #pragma once

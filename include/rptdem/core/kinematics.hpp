@@ -1,5 +1,5 @@
 // rptdem/core/kinematics.hpp: what a host tells a contact law about one contact for one step.
-// Conventions (physics.md 0): n points from piece 1 to piece 2; gap < 0 is overlap; forces a
+// Conventions (theory §0): n points from piece 1 to piece 2; gap < 0 is overlap; forces a
 // law returns act on piece 2 (piece 1 receives the opposite).
 #pragma once
 
@@ -49,7 +49,7 @@ inline contact_kinematics<Dim> swapped(const contact_kinematics<Dim>& k) {
 /// Thickness of a 2D model (discs are cylinders of unit length) [m].
 inline constexpr double thickness_2d = 1.0;
 
-/// Contact area for the deformability method (physics.md 2.2): 2 r t in 2D, pi r^2 in 3D [m^2].
+/// Contact area for the deformability method (theory §2.2): 2 r t in 2D, pi r^2 in 3D [m^2].
 template <int Dim>
 inline double contact_area(double radius) {
   if constexpr (Dim == 2) {

@@ -1,5 +1,5 @@
 // rptdem/core/kinematics_builders.hpp: contact kinematics from two balls, or a ball and a
-// wall (physics.md 2.1). A host may fill contact_kinematics itself; these are the reference.
+// wall (theory §2.1). A host may fill contact_kinematics itself; these are the reference.
 #pragma once
 
 #include "rptdem/core/kinematics.hpp"

@@ -1,5 +1,5 @@
 // rptdem/core/shear_frame.hpp: carry a vector that lives in the contact plane (a shear force,
-// a flat-joint frame axis) from the old plane to the new one (physics.md 2.4, 3D only):
+// a flat-joint frame axis) from the old plane to the new one (theory §2.4, 3D only):
 // exact tilt (Rodrigues rotation taking n_old to n_new) then twirl about n_new. Both are
 // rotations, so magnitudes are preserved; without this step stresses are not objective.
 #pragma once

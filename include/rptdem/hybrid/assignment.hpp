@@ -63,7 +63,7 @@ class pair_hash_assignment {
     return draw(id_i, id_j) < p_.fraction ? default_model_id : alternate_model_id;
   }
 
-  /// The law of a contact created after genesis (physics.md 4 step 3).
+  /// The law of a contact created after genesis (theory §4 step 3).
   static constexpr model_id new_contact_model() noexcept { return default_model_id; }
 
   const assignment_params& params() const noexcept { return p_; }
@@ -130,7 +130,7 @@ class exact_fraction_assignment {
     return out;
   }
 
-  /// The law of a contact created after genesis (physics.md 4 step 3).
+  /// The law of a contact created after genesis (theory §4 step 3).
   static constexpr model_id new_contact_model() noexcept { return default_model_id; }
 
   const assignment_params& params() const noexcept { return p_; }

@@ -1,5 +1,5 @@
 // rptdem/hybrid/pair_hash.hpp: the portable randomness behind the hybrid assignment
-// (physics.md 4; design.md 4): a 64-bit mixer for unordered particle pairs, a fixed
+// (theory §4; docs/hybrid.md): a 64-bit mixer for unordered particle pairs, a fixed
 // generator, an unbiased bounded integer and a Fisher-Yates shuffle.
 //
 // Everything here is specified bit for bit, so an assignment is the same on every compiler,

@@ -1,8 +1,8 @@
-// rptdem/kinetics/eyring.hpp: Eyring's rate process parameters of a contact (physics.md
+// rptdem/kinetics/eyring.hpp: Eyring's rate process parameters of a contact (docs/theory.md
 // 1.1-1.2; paper Eqs. 2-3):
 //   alpha = lambda (2 k T / h) exp(-dF / (R T))     [m/s]
 //   beta  = lambda / (2 k T n1)                     [-]
-// Constants are those of the paper (physics.md 1.1), so the Table-1 numbers reproduce.
+// Constants are those of the paper (theory §1.1), so the Table-1 numbers reproduce.
 #pragma once
 
 #include "rptdem/core/parameter_error.hpp"

@@ -1,4 +1,4 @@
-// rptdem/kinetics/presets.hpp: the two RPT sets of the paper's Table 1 (physics.md 1.4).
+// rptdem/kinetics/presets.hpp: the two RPT sets of the paper's Table 1 (theory §1.4).
 // alpha and beta are computed from Eyring's parameters, not typed in.
 #pragma once
 

@@ -1,11 +1,11 @@
-// rptdem/kinetics/rate_laws.hpp: the RPT rate laws as policies (physics.md 1.2-1.6.4).
+// rptdem/kinetics/rate_laws.hpp: the RPT rate laws as policies (theory §1.2-1.6.4).
 //   sinh_law: s_dot = alpha sinh(beta m)        (exact Eyring; default)
 //   exp_law:  s_dot = (alpha/2) exp(beta m)     (paper Eq. 1), zero below m_cut
 // Each provides the forward law, its inverse and the exact one-step relaxation of
 //   dm/dt = -(k_s alpha / F_n) g(m)   with frozen F_n, for any step size:
 // relax(m0, C) with C = beta k_s alpha dt_RPT / F_n, and drop(m0, C) = m0 - m1 computed
 // without cancellation (a creep step is often far below one ulp of m0). All arithmetic in
-// double (physics.md 1.7).
+// double (theory §1.7).
 #pragma once
 
 #include "rptdem/kinetics/rpt_params.hpp"
@@ -26,14 +26,14 @@ struct sinh_law {
   /// Slip rate [m/s] at mobilised ratio m (odd in m). Overflows to inf for beta|m| > ~710.
   static double rate(const rpt_params& p, double m) { return p.alpha * std::sinh(p.beta * m); }
 
-  /// Natural log of the rate for m > 0, finite wherever m is (log space, physics.md 1.7).
+  /// Natural log of the rate for m > 0, finite wherever m is (log space, theory §1.7).
   static double log_rate(const rpt_params& p, double m) {
     const double x = p.beta * m;
     // ln sinh x = x - ln 2 + log1p(-exp(-2x))
     return std::log(p.alpha) + x - std::log(2.0) + std::log1p(-std::exp(-2.0 * x));
   }
 
-  /// m(s_dot) = asinh(s_dot/alpha)/beta with the branches of physics.md 1.5.
+  /// m(s_dot) = asinh(s_dot/alpha)/beta with the branches of theory §1.5.
   static double inverse(const rpt_params& p, double sdot) {
     const double y = std::fabs(sdot) / p.alpha;
     double a;
@@ -47,7 +47,7 @@ struct sinh_law {
     return std::copysign(a / p.beta, sdot);
   }
 
-  /// Exact relaxation, physics.md 1.6.4: tanh(beta m1/2) = tanh(beta m0/2) exp(-C), in the
+  /// Exact relaxation, theory §1.6.4: tanh(beta m1/2) = tanh(beta m0/2) exp(-C), in the
   /// u = exp(-beta m) form that never saturates. 0 <= m1 <= m0 for m0 >= 0.
   static double relax(const rpt_params& p, double m0, double c) { return step(p, m0, c).m1; }
 

@@ -8,7 +8,7 @@
 
 namespace rptdem {
 
-/// How the RPT kinetics couples to the contact (physics.md 1.6.3).
+/// How the RPT kinetics couples to the contact (theory §1.6.3).
 enum class coupling : std::uint8_t {
   slip = 0,              ///< A (default): exact relaxation of F_s after the Coulomb cap
   rate_friction = 1,     ///< B: Coulomb coefficient from the inverse law of the slip rate
