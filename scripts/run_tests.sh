@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # Builds everything with warnings as errors, runs the whole test suite with ctest, then
 # builds and runs the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# The LAMMPS adapter (examples/lammps) is built and tested too: its packages are installed
+# and its CMake option is on here (it is off by default for users).
 # Build trees: build/ and build-sanitize/ (override with RPTDEM_BUILD_DIR).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install_deps.sh
+bash scripts/install_deps.sh liblammps-dev libopenmpi-dev openmpi-bin
 jobs=$(nproc 2> /dev/null || echo 2)
 build=${RPTDEM_BUILD_DIR:-build}
 
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRPTDEM_NATIVE=ON > /dev/null
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRPTDEM_NATIVE=ON \
+  -DRPTDEM_LAMMPS=ON > /dev/null
 cmake --build "$build" -j "$jobs"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
 
