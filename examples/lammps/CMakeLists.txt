@@ -44,6 +44,8 @@ if(RPTDEM_BUILD_TESTS)
            COMMAND bash ${_t}/relaxation.sh $<TARGET_FILE:rptdem_lmp> ${_t})
   add_test(NAME lammps_errors
            COMMAND bash ${_t}/errors.sh $<TARGET_FILE:rptdem_lmp> ${_t})
-  set_tests_properties(lammps_parity lammps_ranks lammps_relaxation lammps_errors
+  add_test(NAME lammps_example
+           COMMAND bash ${_t}/example.sh $<TARGET_FILE:rptdem_lmp> ${_t} ${RPTDEM_MPIRUN})
+  set_tests_properties(lammps_parity lammps_ranks lammps_relaxation lammps_errors lammps_example
                        PROPERTIES TIMEOUT 300 LABELS lammps)
 endif()
