@@ -26,7 +26,7 @@ if(NOT _fetch_rc EQUAL 0)
                       "liblammps-dev (see the message above)")
 endif()
 
-add_executable(rptdem_lmp src/rptdem_lmp_main.cpp src/pair_rptdem_linear.cpp
+add_executable(rptdem_lmp src/rptdem_lmp_main.cpp src/pair_rptdem_base.cpp src/pair_rptdem_linear.cpp
                           src/rptdem_lammps_coeff.cpp)
 target_include_directories(rptdem_lmp SYSTEM PRIVATE ${RPTDEM_LAMMPS_HEADERS_DIR}/include)
 target_compile_definitions(rptdem_lmp PRIVATE LAMMPS_SMALLBIG)
