@@ -26,8 +26,10 @@ if(NOT _fetch_rc EQUAL 0)
                       "liblammps-dev (see the message above)")
 endif()
 
-add_executable(rptdem_lmp src/rptdem_lmp_main.cpp src/pair_rptdem_base.cpp src/pair_rptdem_linear.cpp
-                          src/rptdem_lammps_coeff.cpp)
+add_executable(rptdem_lmp src/rptdem_lmp_main.cpp src/pair_rptdem_base.cpp
+                          src/pair_rptdem_linear.cpp
+                          src/rptdem_lammps_coeff.cpp src/pair_rptdem_hybrid.cpp
+                          src/rptdem_lammps_hybrid_coeff.cpp src/rptdem_install_command.cpp)
 target_include_directories(rptdem_lmp SYSTEM PRIVATE ${RPTDEM_LAMMPS_HEADERS_DIR}/include)
 target_compile_definitions(rptdem_lmp PRIVATE LAMMPS_SMALLBIG)
 target_link_libraries(rptdem_lmp PRIVATE rptdem::rptdem LAMMPS::lammps MPI::MPI_CXX
@@ -46,6 +48,9 @@ if(RPTDEM_BUILD_TESTS)
            COMMAND bash ${_t}/errors.sh $<TARGET_FILE:rptdem_lmp> ${_t})
   add_test(NAME lammps_example
            COMMAND bash ${_t}/example.sh $<TARGET_FILE:rptdem_lmp> ${_t} ${RPTDEM_MPIRUN})
+  add_test(NAME lammps_hybrid
+           COMMAND bash ${_t}/hybrid.sh $<TARGET_FILE:rptdem_lmp> ${_t} ${RPTDEM_MPIRUN})
   set_tests_properties(lammps_parity lammps_ranks lammps_relaxation lammps_errors lammps_example
+                       lammps_hybrid
                        PROPERTIES TIMEOUT 300 LABELS lammps)
 endif()

@@ -35,7 +35,8 @@ mkdir -p "$out/src"
 (cd "$out/src" && apt-get "${apt_opts[@]}" source --download-only -qq "lammps=$src_version")
 
 orig=$(ls "$out"/src/lammps_*.orig.tar.* 2> /dev/null | head -n 1)
-[ -n "$orig" ] || { echo "fetch_lammps_headers: no orig tarball for lammps $src_version" >&2; exit 1; }
+[ -n "$orig" ] ||
+  { echo "fetch_lammps_headers: no orig tarball for lammps $src_version" >&2; exit 1; }
 rm -rf "$out/include" "$out/tree"
 mkdir -p "$out/tree" "$out/include"
 # Only src/*.h and src/fmt/ are needed.

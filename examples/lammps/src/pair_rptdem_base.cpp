@@ -75,6 +75,8 @@ void pair_rptdem_base::error_no_pairs() {
   error->all(FLERR, fmt::format("pair_coeff {}: no type pair in the ranges", style_));
 }
 
+void pair_rptdem_base::error_coeff(const char* what) { error->all(FLERR, what); }
+
 void pair_rptdem_base::init_style() {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
     error->all(FLERR, fmt::format("pair {} requires atom_style sphere (radius, rmass, omega)",

@@ -5,6 +5,7 @@
 
 #include "pair.h"
 
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,23 @@ class pair_rptdem_base : public LAMMPS_NS::Pair {
       }
     if (count == 0) error_no_pairs();
   }
+  /// A pair_coeff line: the type ranges, then parse(words after them) -> a coefficient set
+  /// stored for (i, j) and (j, i) in `table`; a parse error stops LAMMPS with its message.
+  template <class Coeff, class Parse>
+  void read_coeff(int narg, char** arg, std::vector<Coeff>& table, Parse&& parse) {
+    int ilo, ihi, jlo, jhi;
+    type_ranges(narg, arg, ilo, ihi, jlo, jhi);
+    Coeff c;
+    try {
+      c = parse(std::vector<std::string>(arg + 2, arg + narg));
+    } catch (const std::exception& e) {
+      error_coeff(e.what());
+    }
+    for_type_pairs(ilo, ihi, jlo, jhi, [&](int i, int j) {
+      table[pair_index(i, j)] = c;
+      table[pair_index(j, i)] = c;
+    });
+  }
   /// The contact cutoff of types i and j: the sum of their largest radii [m]; stops LAMMPS
   /// if the pair has no coefficients.
   double radius_cutoff(int i, int j);
@@ -58,6 +76,7 @@ class pair_rptdem_base : public LAMMPS_NS::Pair {
  private:
   void allocate();
   void error_no_pairs();
+  void error_coeff(const char* what);
   std::string history_fix_id() const;
   std::string dummy_fix_id() const;
 

@@ -40,18 +40,8 @@ void pair_rptdem_linear::settings(int narg, char** /*arg*/) {
 }
 
 void pair_rptdem_linear::coeff(int narg, char** arg) {
-  int ilo, ihi, jlo, jhi;
-  type_ranges(narg, arg, ilo, ihi, jlo, jhi);
-  contact_coeff c;
-  try {
-    c = parse_coeff(std::vector<std::string>(arg + 2, arg + narg));
-  } catch (const std::exception& e) {
-    error->all(FLERR, e.what());
-  }
-  for_type_pairs(ilo, ihi, jlo, jhi, [&](int i, int j) {
-    coeffs_[pair_index(i, j)] = c;
-    coeffs_[pair_index(j, i)] = c;
-  });
+  read_coeff(narg, arg, coeffs_,
+             [](const std::vector<std::string>& w) { return parse_coeff(w); });
 }
 
 double pair_rptdem_linear::init_one(int i, int j) { return radius_cutoff(i, j); }

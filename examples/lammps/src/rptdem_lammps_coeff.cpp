@@ -11,21 +11,13 @@
 namespace rptdem_lammps {
 namespace {
 
-[[noreturn]] void fail(const std::string& what) {
-  throw std::invalid_argument("pair_coeff rptdem/linear: " + what);
+[[noreturn]] void fail(const std::string& what, const char* style = "rptdem/linear") {
+  throw std::invalid_argument(std::string("pair_coeff ") + style + ": " + what);
 }
 
-/// The word at `i` as a finite double; `name` and `unit` describe it in the error.
 double number(const std::vector<std::string>& w, std::size_t i, const char* name,
               const char* unit) {
-  if (i >= w.size()) fail(std::string("missing ") + name + " [" + unit + "]");
-  const char* s = w[i].c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s, &end);
-  if (end == s || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    fail(std::string(name) + " = '" + w[i] + "' [" + unit + "] is not a finite number");
-  return v;
+  return coeff_number(w, i, name, unit);
 }
 
 /// Reads the RPT set starting at w[i]; returns the index after it.
@@ -73,6 +65,18 @@ void read_options(const std::vector<std::string>& w, std::size_t i, contact_coef
 }
 
 }  // namespace
+
+double coeff_number(const std::vector<std::string>& w, std::size_t i, const char* name,
+                    const char* unit, const char* style) {
+  if (i >= w.size()) fail(std::string("missing ") + name + " [" + unit + "]", style);
+  const char* s = w[i].c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s, &end);
+  if (end == s || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    fail(std::string(name) + " = '" + w[i] + "' [" + unit + "] is not a finite number", style);
+  return v;
+}
 
 contact_coeff parse_coeff(const std::vector<std::string>& w) {
   contact_coeff c;

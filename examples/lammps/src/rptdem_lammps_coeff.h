@@ -32,6 +32,11 @@ struct contact_coeff {
 /// Parses the coefficient words; throws std::invalid_argument naming the bad argument.
 contact_coeff parse_coeff(const std::vector<std::string>& words);
 
+/// The word at `i` as a finite double; `name` and `unit` describe it in the error, which
+/// starts with `style`.
+double coeff_number(const std::vector<std::string>& words, std::size_t i, const char* name,
+                    const char* unit, const char* style = "rptdem/linear");
+
 /// The one place that hands kappa to the law (the RPT time scale of theory §1.6.5).
 inline void apply_kappa(creep_model::params& p, creep_model::kinematics& /*k*/, double kappa) {
   p.rpt.time_scale = kappa;

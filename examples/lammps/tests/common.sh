@@ -13,7 +13,8 @@ run_two_spheres() {
   ${RUN:-} "$LMP" -in "$TESTS/two_spheres.in" -log "$out.log" -screen none \
     -var newton "${NEWTON:-on}" -var px "${PX:-1}" -var xlo -0.05 -var xhi 0.0699 \
     -var steps "${STEPS:-20000}" -var amp 3e-4 -var drift "${DRIFT:-0}" \
-    -var crossings "${CROSSINGS:-1}" -var binsize "${BINSIZE:-0}" -var pair_file "$TESTS/$pair" -var coeff "$coeff" \
+    -var crossings "${CROSSINGS:-1}" -var binsize "${BINSIZE:-0}" \
+    -var pair_file "$TESTS/$pair" -var coeff "$coeff" \
     -var out "$out" "$@" ||
     { echo "FAIL: LAMMPS run for $out failed:"; tail -n 5 "$out.log"; exit 1; }
 }

@@ -26,5 +26,6 @@ slide=$(awk '/ITEM: ATOMS/ { getline; getline; r = sqrt($2 * $2 + $3 * $3);
   if (ft >= 0.4999 * fn) p++; if (-ft >= 0.4999 * fn) m++ } END { print p + 0, m + 0 }' rpt.dump)
 read -r plus minus <<< "$slide"
 echo "sliding steps: $plus forward, $minus backward"
-[ "$plus" -gt 100 ] && [ "$minus" -gt 100 ] || { echo "FAIL: the path does not slide both ways"; exit 1; }
+[ "$plus" -gt 100 ] && [ "$minus" -gt 100 ] ||
+  { echo "FAIL: the path does not slide both ways"; exit 1; }
 echo "parity: passed"
