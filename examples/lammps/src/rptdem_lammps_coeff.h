@@ -37,8 +37,11 @@ contact_coeff parse_coeff(const std::vector<std::string>& words);
 double coeff_number(const std::vector<std::string>& words, std::size_t i, const char* name,
                     const char* unit, const char* style = "rptdem/linear");
 
-/// The one place that hands kappa to the law (the RPT time scale of theory §1.6.5).
-inline void apply_kappa(creep_model::params& p, creep_model::kinematics& /*k*/, double kappa) {
+/// The one place that hands kappa to a law with RPT (the RPT time scale of theory §1.6.5),
+/// for every law of the styles: today through the law's RPT parameters; once the library
+/// takes kappa in the kinematics this becomes `k.kappa = kappa`.
+template <class Params, class Kinematics>
+inline void apply_kappa(Params& p, Kinematics& /*k*/, double kappa) {
   p.rpt.time_scale = kappa;
 }
 

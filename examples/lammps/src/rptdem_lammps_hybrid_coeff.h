@@ -25,10 +25,4 @@ struct hybrid_coeff {
 /// Parses the coefficient words; throws std::invalid_argument naming the bad argument.
 hybrid_coeff parse_hybrid_coeff(const std::vector<std::string>& words);
 
-/// The flat joint's kappa, set in the same one place as the LM's.
-inline void apply_kappa(fj_creep_model::params& p, fj_creep_model::kinematics& /*k*/,
-                        double kappa) {
-  p.rpt.time_scale = kappa;
-}
-
 }  // namespace rptdem_lammps
