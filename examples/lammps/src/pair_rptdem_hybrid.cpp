@@ -21,20 +21,20 @@ using namespace LAMMPS_NS;
 namespace rptdem_lammps {
 namespace {
 
-constexpr double lm_id = rptdem::lm_model_id;
-constexpr double fj_id = rptdem::bonded_model_id;
+constexpr double lm_id = rptdem::default_model_id;    // law 0 of the pair hash: the LM
+constexpr double fj_id = rptdem::alternate_model_id;  // law 1: the flat joint
 
 creep_model::result evaluate_lm(hybrid_coeff& c, const creep_model::state& s,
                                 creep_model::kinematics& k) {
   if (!c.lm.creep_on) return plain_model::evaluate(c.lm.plain, s, k);
-  apply_kappa(c.lm.creep, k, c.lm.kappa);
+  apply_kappa(k, c.lm.kappa);
   return creep_model::evaluate(c.lm.creep, s, k);
 }
 
 fj_creep_model::result evaluate_fj(hybrid_coeff& c, const fj_creep_model::state& s,
                                    fj_creep_model::kinematics& k) {
   if (!c.lm.creep_on) return fj_plain_model::evaluate(c.fj_plain, s, k);
-  apply_kappa(c.fj_creep, k, c.lm.kappa);
+  apply_kappa(k, c.lm.kappa);
   return fj_creep_model::evaluate(c.fj_creep, s, k);
 }
 
@@ -59,7 +59,7 @@ pair_rptdem_hybrid::pair_rptdem_hybrid(LAMMPS* lmp)
 void pair_rptdem_hybrid::settings(int narg, char** arg) {
   if (narg != 2)
     error->all(FLERR, "pair_style rptdem/hybrid: expected lm_fraction seed");
-  assign_.lm_fraction = utils::numeric(FLERR, arg[0], false, lmp);
+  assign_.fraction = utils::numeric(FLERR, arg[0], false, lmp);
   const bigint seed = utils::bnumeric(FLERR, arg[1], false, lmp);
   if (seed < 0)
     error->all(FLERR, fmt::format("pair_style rptdem/hybrid: seed = {} must be >= 0", seed));
@@ -120,7 +120,7 @@ bool pair_rptdem_hybrid::contact(int i, int j, int* touch, double* h, bool count
   if (install_now_ && model == lm_id && k.gap <= c.fj_plain.g_install) {
     const rptdem::pair_hash_assignment assign(assign_);
     if (assign.assign(static_cast<std::uint64_t>(atom->tag[i]),
-                      static_cast<std::uint64_t>(atom->tag[j])) == rptdem::bonded_model_id) {
+                      static_cast<std::uint64_t>(atom->tag[j])) == rptdem::alternate_model_id) {
       creep_model::kinematics k0 = k;
       k0.dt = 0.0;
       const Eigen::Vector3d f =

@@ -26,7 +26,7 @@ namespace {
 creep_model::result evaluate(contact_coeff& c, const creep_model::state& s,
                              creep_model::kinematics& k) {
   if (!c.creep_on) return plain_model::evaluate(c.plain, s, k);
-  apply_kappa(c.creep, k, c.kappa);
+  apply_kappa(k, c.kappa);
   return creep_model::evaluate(c.creep, s, k);
 }
 

@@ -16,7 +16,7 @@ namespace rptdem_lammps {
 
 using creep_model = rptdem::linear_model<3, rptdem::rpt<rptdem::sinh_law>>;
 using plain_model = rptdem::linear_model<3, rptdem::no_rpt>;
-using state_traits = rptdem::linear_state_traits<3>;
+using state_traits = rptdem::host_traits<creep_model>;  // raw storage and the i/j swap
 static_assert(std::is_same_v<creep_model::state, plain_model::state>,
               "both kinetics share one history layout");
 
@@ -37,12 +37,11 @@ contact_coeff parse_coeff(const std::vector<std::string>& words);
 double coeff_number(const std::vector<std::string>& words, std::size_t i, const char* name,
                     const char* unit, const char* style = "rptdem/linear");
 
-/// The one place that hands kappa to a law with RPT (the RPT time scale of theory §1.6.5),
-/// for every law of the styles: today through the law's RPT parameters; once the library
-/// takes kappa in the kinematics this becomes `k.kappa = kappa`.
-template <class Params, class Kinematics>
-inline void apply_kappa(Params& p, Kinematics& /*k*/, double kappa) {
-  p.rpt.time_scale = kappa;
+/// The one place that hands kappa (the RPT time scale of theory §1.6.5) to a law, for every
+/// law of the styles: the RPT clock is the host's and travels with the kinematics.
+template <class Kinematics>
+inline void apply_kappa(Kinematics& k, double kappa) {
+  k.kappa = kappa;
 }
 
 }  // namespace rptdem_lammps

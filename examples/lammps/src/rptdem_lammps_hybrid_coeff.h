@@ -12,7 +12,7 @@ namespace rptdem_lammps {
 
 using fj_creep_model = rptdem::flat_joint_model<3, 2, 4, rptdem::rpt<rptdem::sinh_law>>;
 using fj_plain_model = rptdem::flat_joint_model<3, 2, 4, rptdem::no_rpt>;
-using fj_traits = fj_creep_model::traits;
+using fj_traits = rptdem::host_traits<fj_creep_model>;  // raw storage and the i/j swap
 static_assert(std::is_same_v<fj_creep_model::state, fj_plain_model::state>,
               "both kinetics share one history layout");
 
