@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds everything with warnings as errors, runs the whole test suite with ctest, then
-# builds and runs the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# builds and runs the unit, conformance, I/O and tool tests again under AddressSanitizer +
+# UndefinedBehaviorSanitizer.
 # The LAMMPS adapter (examples/lammps) is built and tested too: its packages are installed
 # and its CMake option is on here (it is off by default for users).
 # Build trees: build/ and build-sanitize/ (override with RPTDEM_BUILD_DIR).
@@ -21,7 +22,7 @@ cmake -S . -B "$san" -DCMAKE_BUILD_TYPE=Debug -DRPTDEM_SANITIZE=ON \
   -DRPTDEM_BUILD_BENCHMARKS=OFF -DRPTDEM_BUILD_EXAMPLES=ON > /dev/null
 targets=(rptdem_unit_tests)
 available=$(cmake --build "$san" --target help)  # not piped into grep -q: SIGPIPE + pipefail
-for t in rptdem_engine_io_tests rptdem_tools_tests; do
+for t in rptdem_conformance_tests rptdem_engine_io_tests rptdem_tools_tests; do
   if grep -qx "\.\.\. $t" <<< "$available"; then targets+=("$t"); fi
 done
 cmake --build "$san" -j "$jobs" --target "${targets[@]}"
