@@ -41,6 +41,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   using Sim = sim_of<Dim>;
   Sim s;
   engine::configure_from(s, cfg);
+  s.set_kappa(cfg.get<double>("host.kappa"));
   vec<Dim> size;
   size[0] = cfg.get<double>("sample.width");
   size[1] = cfg.get<double>("sample.height");

@@ -17,9 +17,9 @@ inline void declare_kappa_keys(rptdem::io::schema& s) {
   s.real("kappa.genesis", 1.0, "-", "kappa of the genesis (sample preparation, not lab time: runs differing in the creep kappa start from the same sample)", positive());
   s.real("kappa.short_term", 1.0, "-", "kappa of the short-term test (at 1 it lasts under a second of lab time)", positive());
   s.real("kappa.ramp", 100.0, "-", "kappa of the load steps (a 0.1 sigma_peak load step lasts creep.ramp_steps x kappa.ramp x dt x host.lab_map of lab time)", positive());
-  // engine::configure_from reads the engine's host.kappa: here it is the holds' upper bound.
-  s.rename("host.kappa", "kappa.hold_max", "upper bound of the adaptive kappa of the creep holds (the quasi-static limits creep.adapt_ru and creep.adapt_servo_tol set it below)");
+  s.real("kappa.hold_max", 1e8, "-", "upper bound of the adaptive kappa of the creep holds (the quasi-static limits creep.adapt_ru and creep.adapt_servo_tol set it below)", positive());
   s.real("kappa.hold_min", 100.0, "-", "lower bound of the adaptive kappa of the creep holds (taken as at most kappa.hold_max; equal: no adaptation)", positive());
+  s.retire("host.kappa", "kappa.hold_max");
   s.retire("sample.kappa", "kappa.genesis");
   s.retire("short.kappa", "kappa.short_term");
   s.retire("creep.ramp_kappa", "kappa.ramp");
@@ -68,7 +68,6 @@ inline rptdem::io::schema make_schema() {
           .sigma_c_sd = 10.14e6,
           .coh = 121.7e6,
           .coh_sd = 24.34e6,
-          .kappa = 1e8,
           .lab_map = 144.0,
           .lab_map_doc = "calibrated t_lab / t_RPT (24 h <-> 600 s, docs/ucmct.md)"});
   declare_kappa_keys(s);

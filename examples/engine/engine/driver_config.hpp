@@ -28,9 +28,7 @@ struct bound_key_defaults {
   double sigma_c_sd = 5e6;            ///< fj.sigma_c_sd [Pa]
   double coh = 60e6;                  ///< fj.coh [Pa]
   double coh_sd = 12e6;               ///< fj.coh_sd [Pa]
-  double kappa = 1.0;                 ///< host.kappa [-]
   double lab_map = 1.0;               ///< host.lab_map [-]
-  std::string kappa_doc = "RPT time scale dt_RPT/dt_DEM";
   std::string lab_map_doc = "calibrated t_lab / t_RPT";
 };
 
@@ -68,7 +66,6 @@ inline void declare_bound_keys(io::schema& s, const bound_key_defaults& d) {
   s.real("hybrid.phi_gapped", 0.0, "-", "gapped share of the FJ interfaces", in_range(0.0, 1.0));
   s.string("rpt.material", "slate", "RPT parameter set (paper Table 1)", one_of({"slate", "pseudo_rock"}));
   // Host and clocks (theory §1.6.5, 1.6.8, 5.2, 5.3).
-  s.real("host.kappa", d.kappa, "-", d.kappa_doc, positive());
   s.real("host.lab_map", d.lab_map, "-", d.lab_map_doc, positive());
   s.real("host.damping", 0.7, "-", "PFC local damping", in_range(0.0, 1.0));
   s.real("host.dt_safety", 0.8, "-", "time step safety factor", in_range(1e-3, 1.0));
@@ -93,7 +90,6 @@ void configure_from(Sim& s, const io::config& c) {
                .rpt = slate ? presets::slate() : presets::pseudo_rock()});
   s.settings.density = real("sample.density");
   s.settings.density_scale = real("host.density_scale");
-  s.set_kappa(real("host.kappa"));
   s.settings.lab_map = real("host.lab_map");
   s.settings.local_damping = real("host.damping");
   s.settings.dt_safety = real("host.dt_safety");

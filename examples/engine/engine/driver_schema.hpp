@@ -16,6 +16,8 @@ inline io::schema driver_schema() {
   s.real("sample.height", 0.02, "m", "box height (y, the loading axis)", positive());
   s.real("sample.depth", 0.01, "m", "box depth (z, 3D only)", positive());
   declare_bound_keys(s, {});  // sample, laws, hybrid, RPT set, host (engine/driver_config.hpp)
+  // kappa is the driver's clock, not a bound key: each driver names its own (theory §1.6.8).
+  s.real("host.kappa", 1.0, "-", "RPT time scale dt_RPT/dt_DEM of every stage", positive());
   s.real("load.confinement", 1e5, "Pa", "lateral servo stress during loading", non_negative());
   s.real_array("load.stress", {2e6, 4e6}, "Pa", "axial servo stress of each creep stage", positive());
   s.real("load.stage_lab_h", 0.0, "h", "lab duration of each stage (0: use load.stage_steps)", non_negative());
