@@ -35,6 +35,8 @@ inline rptdem::engine::kappa_adapt<sim_t> hold_adapt(const settings& cfg, const 
   adapt.every = cfg.creep.adapt_every;
   adapt.lag_fraction = cfg.creep.lag_fraction;
   adapt.relax_time = cfg.creep.relax_time;
+  adapt.collapse_windows = static_cast<std::uint32_t>(cfg.creep.collapse_windows);
+  adapt.strain = [&c](const sim_t& x) { return c.box.strain(x, 1); };
   adapt.utilisation = [&c, ru_max = cfg.creep.adapt_ru, tol = cfg.creep.adapt_servo_tol](const sim_t& x) {
     const double err = std::fabs(c.box.stress(x, face_top) - c.target_now) / c.target_now;
     return std::max(x.unbalanced_ratio() / ru_max, err / tol);
@@ -118,6 +120,18 @@ inline void add_creep_stages(rptdem::engine::protocol<sim_t>& pr, const settings
   }
 }
 
+/// The history's collapse flag from pr's controller (the hold in force is collapsing now)
+/// and, when the hold has just failed in a collapse, its onset into c's stage record, in lab
+/// hours and axial strain: that strain is the failure event's, not creep.
+inline void note_collapse(creep_state& c, const rptdem::engine::protocol<sim_t>& pr,
+                          const sim_t& x) {
+  const auto& m = pr.control;
+  c.collapsed = m.collapsed();
+  if (!c.collapsed || !c.failed || c.stages.empty()) return;
+  c.stages.back().t_collapse = (pr.stage_t0 + m.collapse_t) * x.settings.lab_map / 3600.0;
+  c.stages.back().strain_collapse = m.collapse_e;
+}
+
 /// The creep history's columns: the state's stage, stage stress and failure flag, the
 /// specimen's columns, and the kappa in force.
 inline void add_creep_columns(rptdem::engine::recorder<sim_t>& rec, const creep_state& c) {
@@ -125,6 +139,7 @@ inline void add_creep_columns(rptdem::engine::recorder<sim_t>& rec, const creep_
   add_columns(rec, c.box);
   rec.add("stress_target_Pa", [&c](const sim_t&) { return c.target_now; });
   rec.add("failed", [&c](const sim_t&) { return c.failed ? 1.0 : 0.0; });
+  rec.add("collapsed", [&c](const sim_t&) { return c.collapsed ? 1.0 : 0.0; });
   rec.add("kappa", [](const sim_t& x) { return x.kappa(); });
 }
 

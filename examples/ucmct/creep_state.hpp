@@ -37,10 +37,13 @@ struct wall_clock {
   }
 };
 
-/// The start and end of a creep stage in lab time and its first step and crack count.
+/// The start and end of a creep stage in lab time, its first step and crack count, and the
+/// onset of a dynamic collapse in its hold (engine/kappa_adapt.hpp), NaN if none.
 struct stage_record {
   double t0, t_ramp, t_end;
   std::uint64_t steps0, cracks0;
+  double t_collapse = std::nan("");       ///< collapse onset [h of lab time]
+  double strain_collapse = std::nan("");  ///< axial strain at the onset [-]
 };
 
 struct creep_state {
@@ -59,6 +62,7 @@ struct creep_state {
   double fail_t_lab_h = std::nan("");
   double target_now = 0.0;  ///< the stage stress in force [Pa]
   int stage_now = 0;
+  bool collapsed = false;   ///< the hold in force is collapsing now (history column)
   /// The on-line rate of the failure criterion (theory §5.6 4(i)), over 2 % of the stage.
   std::unique_ptr<rptdem::engine::rate_watch> watch;
   rptdem::engine::servo_watch servo{0.0, 0.0};  // criterion (ii), reset at each hold start
@@ -83,7 +87,7 @@ void fields(S& c, A& a) {
   for (int k = 0; k < Dim; ++k) a(c.box.size0[k]);
   a.engine();
   a(c.stages); a(c.rows); a(c.marks); a(c.failed); a(c.fail_reason); a(c.fail_t_lab_h);
-  a(c.target_now); a(c.stage_now);
+  a(c.target_now); a(c.stage_now); a(c.collapsed);
   a.watch(c.watch);
   a.object(c.servo);
   a.clock(c.wall); a.clock(c.creep_wall);
@@ -95,8 +99,9 @@ inline constexpr const char* checkpoint_kind = "rptdem-ucmct2d-creep";
 // 2: rate_watch keeps above_since; 3: short-term speeds, rate_watch strain floor;
 // 4: the servo criterion counts lab time below the stress, not steps; 5: rows keep the
 // platen stress (the load-reached time of a stage); 6: rows keep R_u (the settled hold start);
-// 7: the stored configuration names the kappas by the [kappa] keys.
-inline constexpr std::uint32_t payload_version = 7;
+// 7: the stored configuration names the kappas by the [kappa] keys; 8: the holds' collapse
+// onset and the kappa controller's memory.
+inline constexpr std::uint32_t payload_version = 8;
 
 namespace detail {
 template <class W>
@@ -176,8 +181,8 @@ inline std::uint64_t load_checkpoint(const std::filesystem::path& file, const rp
     throw io::checkpoint_error(
         name + ": rptdem_ucmct payload layout " + std::to_string(v) + ", this program reads " +
         std::to_string(payload_version) +
-        (v < payload_version ? " (written by an older rptdem_ucmct, before the [kappa] keys); "
-                               "rerun from the start"
+        (v < payload_version ? " (written by an older rptdem_ucmct, before the kappa "
+                               "controller kept its memory); rerun from the start"
                              : ""));
   io::config stored(cfg.keys());
   stored.apply_toml(r.get_string(), name);

@@ -1,6 +1,7 @@
 // stage_report.hpp: the per-stage numbers of the creep phase (stage_stats.hpp) from the
 // recorded rows, as the "stages" of summary.json and as DIR/stages.csv, and the smoothed
-// strain rate of every hold as DIR/creep_rate.csv.
+// strain rate of every hold as DIR/creep_rate.csv. A hold that fails in a dynamic collapse
+// has its creep (up to the collapse onset) and its collapse strain apart.
 #pragma once
 
 #include "creep_state.hpp"
@@ -36,8 +37,14 @@ inline nlohmann::json stage_numbers_json(const creep_state& c, const creep_setti
   const double t_settled = settled(mine, t_load, r.t_end, k.static_ratio);
   const bool hold_settled = !std::isnan(t_settled);
   const double t_hold = hold_settled ? t_settled : t_load;
-  const auto n = stage_summary(mine, r.t0, t_hold, r.t_end);
-  for (const auto& p : smoothed_rate(mine, t_hold, r.t_end, 0.05 * (r.t_end - t_hold)))
+  // A hold that fails in a dynamic collapse creeps until its onset; the strain after it is
+  // the failure event's (engine/kappa_adapt.hpp), reported apart.
+  const bool collapsed = !std::isnan(r.t_collapse);
+  const double t_creep_end = collapsed ? std::max(t_hold, r.t_collapse) : r.t_end;
+  const auto n = stage_summary(mine, r.t0, t_hold, t_creep_end);
+  const double collapse_strain =
+      collapsed ? interpolate(mine, r.t_end) - interpolate(mine, t_creep_end) : 0.0;
+  for (const auto& p : smoothed_rate(mine, t_hold, t_creep_end, 0.05 * (t_creep_end - t_hold)))
     rate_rows.push_back({static_cast<double>(i), p.t, p.strain});
   const bool last = i + 1 == c.stages.size();
   const std::uint64_t cracks_end = last ? cracks_now : c.stages[i + 1].cracks0;
@@ -53,6 +60,9 @@ inline nlohmann::json stage_numbers_json(const creep_state& c, const creep_setti
           {"settling_strain", interpolate(mine, t_hold) - interpolate(mine, t_load)},
           {"instantaneous_strain", n.instantaneous_strain},
           {"creep_strain", n.creep_strain},
+          {"collapsed", collapsed},
+          {"quasi_static_lab_h", t_creep_end - t_hold},
+          {"collapse_strain", collapse_strain},
           {"min_strain_rate_per_h", n.min_rate_per_h},
           {"t_min_rate_h", n.t_min_rate_h},
           {"cracks", cracks_end - r.cracks0},
@@ -72,12 +82,15 @@ inline nlohmann::json write_stage_tables(const std::filesystem::path& dir, const
   rptdem::io::history_writer sw(dir / "stages.csv",
                                 {"stage", "stress_ratio", "stress_Pa", "duration_lab_h",
                                  "instantaneous_strain", "creep_strain", "min_strain_rate_per_h",
-                                 "cracks", "failed"});
+                                 "cracks", "failed", "collapse_strain", "t_lab_start_h",
+                                 "hold_start_lab_h", "quasi_static_lab_h"});
   for (const auto& x : stages)
     sw.row({x["stage"].get<double>(), x["stress_ratio"].get<double>(), x["stress_Pa"].get<double>(),
             x["duration_lab_h"].get<double>(), x["instantaneous_strain"].get<double>(),
             x["creep_strain"].get<double>(), x["min_strain_rate_per_h"].get<double>(),
-            x["cracks"].get<double>(), x["failed"].get<bool>() ? 1.0 : 0.0});
+            x["cracks"].get<double>(), x["failed"].get<bool>() ? 1.0 : 0.0,
+            x["collapse_strain"].get<double>(), x["t_lab_start_h"].get<double>(),
+            x["hold_start_lab_h"].get<double>(), x["quasi_static_lab_h"].get<double>()});
   rptdem::io::history_writer rw(dir / "creep_rate.csv", {"stage", "t_lab_h", "strain_rate_per_h"});
   for (const auto& v : rate_rows) rw.row(v);
   return stages;

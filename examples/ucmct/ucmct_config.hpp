@@ -41,7 +41,8 @@ struct creep_settings {
   double adapt_ru = 0.0;            ///< quasi-static limit on R_u [-]
   double adapt_servo_tol = 0.0;     ///< quasi-static limit on the platen stress error [-]
   std::uint64_t adapt_every = 0;    ///< steps per decision [steps]
-  double lag_fraction = 0.0;        ///< lag cap share of the time since the hold began [-]
+  double lag_fraction = 0.0;        ///< lag cap share of the creep time scale [-]
+  std::int64_t collapse_windows = 0;  ///< decisions over the limits at the floor: collapse
   double relax_time = 0.0;          ///< the assembly's relaxation, wave transits [s]
   // Where a hold starts (stage_stats.hpp).
   double load_on_tol = 0.0;         ///< load on within this share of the stage stress [-]
@@ -93,6 +94,7 @@ inline creep_settings read_creep(const rptdem::io::config& c) {
   s.adapt_servo_tol = c.get<double>("creep.adapt_servo_tol");
   s.adapt_every = steps_key(c, "creep.adapt_every");
   s.lag_fraction = c.get<double>("creep.lag_fraction");
+  s.collapse_windows = c.get<std::int64_t>("creep.collapse_windows");
   // The lag cap (engine/kappa_adapt.hpp): the assembly follows a change within a few P-wave
   // transits of the specimen height, the wave speed from the contact modulus and the grain
   // density (the time step's own scaling).

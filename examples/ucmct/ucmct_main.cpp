@@ -57,6 +57,7 @@ int creep(sim_t& s, engine::protocol<sim_t>& pr, engine::recorder<sim_t>& rec, c
     }
     const bool ended = pr.advance(s);
     if (ended && loading) c.stages.back().t_ramp = s.t_lab() / 3600.0;
+    note_collapse(c, pr, s);
     if (ended || s.step_count % k.record_every == 0) {
       rec.row(s);
       c.rows.push_back({s.t_lab() / 3600.0, c.box.strain(s, 1), c.box.stress(s, face_top),

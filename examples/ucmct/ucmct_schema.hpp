@@ -18,7 +18,7 @@ inline void declare_kappa_keys(rptdem::io::schema& s) {
   s.real("kappa.short_term", 1.0, "-", "kappa of the short-term test (at 1 it lasts under a second of lab time)", positive());
   s.real("kappa.ramp", 100.0, "-", "kappa of the load steps (a 0.1 sigma_peak load step lasts creep.ramp_steps x kappa.ramp x dt x host.lab_map of lab time)", positive());
   s.real("kappa.hold_max", 1e8, "-", "upper bound of the adaptive kappa of the creep holds (the quasi-static limits creep.adapt_ru and creep.adapt_servo_tol set it below)", positive());
-  s.real("kappa.hold_min", 100.0, "-", "lower bound of the adaptive kappa of the creep holds (taken as at most kappa.hold_max; equal: no adaptation)", positive());
+  s.real("kappa.hold_min", 1.0, "-", "floor of the adaptive kappa of the creep holds (taken as at most kappa.hold_max; equal: no adaptation); at 1 the RPT clock runs at DEM speed, so the floor shapes no result and a hold that still cannot keep up collapses dynamically", positive());
   s.retire("host.kappa", "kappa.hold_max");
   s.retire("sample.kappa", "kappa.genesis");
   s.retire("short.kappa", "kappa.short_term");
@@ -31,9 +31,10 @@ inline void declare_hold_keys(rptdem::io::schema& s) {
   using namespace rptdem::io::checks;
   s.real("creep.adapt_ru", 1e-3, "-", "quasi-static limit on R_u during holds (5.6 item 5): above it kappa is halved", positive());
   s.real("creep.adapt_servo_tol", 0.005, "-", "quasi-static limit on the platen stress error during holds (5.4: 0.5 %)", positive());
-  s.real("creep.lag_fraction", 0.5, "-", "> 0: cap the hold's kappa so the assembly's relaxation (creep.relax_transits wave transits) lasts at most this share of the time since the hold began (theory §1.6.5: relaxation << creep time); 0 = no cap", in_range(0.0, 10.0));
+  s.real("creep.lag_fraction", 0.1, "-", "> 0: cap the hold's kappa so the assembly's relaxation (creep.relax_transits wave transits) lasts at most this share of the creep time scale min(t, eps/eps_dot, rise time of the rate), t from the hold's settled start (theory §7.2.0); 0 = no cap", in_range(0.0, 10.0));
   s.real("creep.relax_transits", 3.0, "-", "P-wave transits of the specimen height the assembly needs to follow a change (measured: docs/ucmct.md)", positive());
   s.integer("creep.adapt_every", 200, "-", "steps per adaptive-kappa decision", positive());
+  s.integer("creep.collapse_windows", 10, "-", "decisions in a row over the quasi-static limits with kappa at its floor that make a dynamic collapse: the failure event, its strain reported apart from creep", in_range(1, 1000000));
 }
 
 /// Creep failure (theory §5.6 item 4, 5.4).

@@ -60,6 +60,137 @@ TEST_CASE("kappa_adapt: the lag cap keeps kappa relax_time within lag_fraction o
   CHECK(a.next(1e4, 0.1, 2.02) == doctest::Approx(1.01e4).epsilon(1e-15));
 }
 
+namespace {
+// The controller's decisions on an analytic creep curve e(t_c) (t_c from the settled start),
+// the RPT clock advancing by every kappa dt per window; utilisation u every window.
+struct curve_run {
+  std::vector<double> t, tau, kappa;  // per decision: RPT time since the start, tau, kappa
+  engine::kappa_memory m;
+};
+
+template <class E>
+curve_run run_curve(const engine::kappa_adapt<hyb2>& a, E e_of, double dt, double t_end,
+                    double u = 0.1) {
+  curve_run r;
+  r.m = a.begin(a.kappa_min);
+  double t = 0.0;
+  while (t < t_end) {
+    t += static_cast<double>(a.every) * r.m.kappa * dt;
+    if (t >= t_end) break;
+    r.m.sum = u;
+    r.m.n = 1;
+    a.decide(r.m, t, e_of(t));
+    r.t.push_back(t);
+    r.tau.push_back(r.m.time_scale);
+    r.kappa.push_back(r.m.kappa);
+  }
+  return r;
+}
+
+engine::kappa_adapt<hyb2> rate_capped() {
+  engine::kappa_adapt<hyb2> a;
+  a.kappa_max = 1e12;
+  a.kappa_min = 1.0;
+  a.every = 200;
+  a.lag_fraction = 0.1;
+  a.relax_time = 2000.0 * 1e-8;  // 2,000 steps of dt = 1e-8 s
+  return a;
+}
+}  // namespace
+
+TEST_CASE("kappa_adapt: in decelerating creep the time scale is the time since settling") {
+  // A concave creep curve (rate falling) has eps / eps_dot >= t and no rising rate, so
+  // tau = t exactly and kappa follows the cap lag_fraction t / relax_time.
+  const auto a = rate_capped();
+  const double dt = 1e-8;
+  for (int shape = 0; shape < 2; ++shape) {
+    auto e = [shape](double t) {
+      return shape == 0 ? 1e-4 * std::cbrt(t) : 1e-5 * std::log1p(t / 1e-3);  // Andrade, log
+    };
+    const auto r = run_curve(a, e, dt, 100.0);
+    REQUIRE(r.t.size() > 100);
+    CHECK(r.m.settled);
+    CHECK(r.m.t_settled == r.t.front());  // the first window was quasi-static
+    double worst = 0.0, worst_kappa = 0.0;
+    for (std::size_t k = 1; k < r.t.size(); ++k) {
+      const double t_c = r.t[k] - r.m.t_settled;
+      worst = std::max(worst, std::fabs(r.tau[k] / t_c - 1.0));
+      // u = 0.1 asks the rule to double, so kappa is the cap itself (or the floor below it).
+      const double expect = std::max(a.kappa_min, a.lag_cap(t_c));
+      worst_kappa = std::max(worst_kappa, std::fabs(r.kappa[k] / expect - 1.0));
+    }
+    MESSAGE("shape " << shape << ": " << r.t.size() << " decisions, final kappa " << r.kappa.back());
+    CHECK(worst < 1e-12);
+    CHECK(worst_kappa < 1e-12);
+    CHECK_FALSE(r.m.collapsed());
+  }
+}
+
+TEST_CASE("kappa_adapt: tertiary creep lowers the time scale to the remaining time") {
+  // eps = -A ln(1 - t/t_f): eps_dot = A / (t_f - t), whose rise time eps_dot / eps_ddot is
+  // the remaining time t_f - t. The controller must follow it down, with kappa falling.
+  const auto a = rate_capped();
+  const double dt = 1e-8, t_f = 10.0;
+  auto e = [t_f](double t) { return -1e-4 * std::log1p(-t / t_f); };
+  const auto r = run_curve(a, e, dt, t_f * (1.0 - 1e-4));
+  double worst_hi = 0.0, worst_lo = 1e300, kappa_at_1pc = 0.0;
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    const double left = t_f - r.t[k];
+    if (left > 0.1 * t_f || left < 1e-3 * t_f) continue;
+    worst_hi = std::max(worst_hi, r.tau[k] / left);
+    worst_lo = std::min(worst_lo, r.tau[k] / left);
+    if (left < 0.01 * t_f && kappa_at_1pc == 0.0) kappa_at_1pc = r.kappa[k];
+  }
+  MESSAGE("tau / (t_f - t) over the last decade before t_f: " << worst_lo << " .. " << worst_hi);
+  CHECK(worst_hi < 2.0);  // the rate's lag is of the order of lag_fraction tau
+  CHECK(worst_lo > 0.5);
+  // A cap on the time since settling alone would allow lag_fraction t_f / relax_time here.
+  CHECK(kappa_at_1pc < 0.02 * a.lag_cap(t_f));
+  CHECK(kappa_at_1pc > 0.0);
+}
+
+TEST_CASE("kappa_adapt: a collapse is the utilisation over its limit at the floor, held") {
+  auto a = rate_capped();
+  a.collapse_windows = 5;
+  engine::kappa_memory m = a.begin(1.0);
+  double t = 0.0;
+  auto window = [&](double u) {
+    t += static_cast<double>(a.every) * m.kappa * 1e-8;
+    m.sum = u;
+    m.n = 1;
+    return a.decide(m, t, std::nan(""));
+  };
+  // Before it settles, a stage over its limits at the floor has not collapsed.
+  for (int k = 0; k < 20; ++k) window(3.0);
+  CHECK_FALSE(m.settled);
+  CHECK_FALSE(m.collapsed());
+  for (int k = 0; k < 5000 && m.kappa < 1e3; ++k) window(0.1);  // settled; kappa climbs
+  REQUIRE(m.settled);
+  REQUIRE(m.kappa > 100.0);
+  // A burst that the rule answers before kappa reaches the floor: no collapse.
+  for (int k = 0; k < 3; ++k) window(3.0);
+  for (int k = 0; k < 5; ++k) window(0.5);
+  CHECK_FALSE(m.collapsed());
+  // Over the limit for good: kappa halves down to the floor, then 5 windows there.
+  std::uint64_t to_floor = 0;
+  while (m.kappa > a.kappa_min) {
+    window(3.0);
+    ++to_floor;
+  }
+  const double onset = m.last_t;  // the first window at the floor starts here
+  for (int k = 0; k < 4; ++k) window(3.0);
+  CHECK_FALSE(m.collapsed());
+  window(3.0);
+  CHECK(m.collapsed());
+  CHECK(m.collapse_t == onset);
+  window(3.0);
+  CHECK(m.collapse_t == onset);  // the same collapse goes on
+  // A stage that recovers was not failing: the collapse ends with the run of windows.
+  window(0.5);
+  CHECK_FALSE(m.collapsed());
+  MESSAGE("halvings to the floor: " << to_floor);
+}
+
 TEST_CASE("kappa_adapt: bad settings name the setting") {
   auto fails_on = [](auto change, const char* name) {
     engine::kappa_adapt<hyb2> a;
@@ -188,7 +319,7 @@ TEST_CASE("an adaptive hold follows its rule, and t_RPT advances by exactly kapp
   MESSAGE("steps " << k << ", kappa changes " << changes << ", final kappa " << h.s.kappa());
   CHECK(rule_breaks == 0);
   CHECK(went_down);  // kappa = 1e6 is far from quasi-static on this sample
-  CHECK(changes == pr.adapt_changes);
+  CHECK(changes == pr.control.changes);
   CHECK(worst < 1e-9);
   // The stage ends at the first step past its lab duration.
   CHECK(h.s.t_rpt - t0 >= lab_s);
@@ -196,7 +327,7 @@ TEST_CASE("an adaptive hold follows its rule, and t_RPT advances by exactly kapp
   MESSAGE("kappa raised again after a fall: " << std::string(went_up ? "yes" : "no"));
 }
 
-TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of the hold") {
+TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of its creep time") {
   auto h = compressed();
   REQUIRE(h.target > 0.0);
   h.s.settings.lab_map = 1.0;
@@ -217,7 +348,10 @@ TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of t
     const double before = h.s.kappa(), dt = h.s.dt;
     pr.advance(h.s);
     ++k;
-    const double since = h.s.t_rpt - t0, kappa = h.s.kappa();
+    // The cap's time: since the stage settled (its first quasi-static window), else since
+    // the start.
+    const double since = h.s.t_rpt - t0 - (pr.control.settled ? pr.control.t_settled : 0.0),
+                 kappa = h.s.kappa();
     if (k % a.every == 0) {
       const double mean = sum / static_cast<double>(n);
       if (kappa != a.next(before, mean, since)) ++rule_breaks;
@@ -277,9 +411,9 @@ TEST_CASE("a run restarted in the middle of an adaptation window matches the uni
       h.push_back(x.s.kappa());
       h.push_back(x.b.stress(x.s, 3));
       h.push_back(x.s.energy.creep);
-      h.push_back(pr.kappa_now);  // and the controller's window, so a lost sum shows at once
-      h.push_back(pr.adapt_sum);
-      h.push_back(static_cast<double>(pr.adapt_n));
+      h.push_back(pr.control.kappa);  // and the controller's window, so a lost sum shows at once
+      h.push_back(pr.control.sum);
+      h.push_back(static_cast<double>(pr.control.n));
     }
     return h;
   };

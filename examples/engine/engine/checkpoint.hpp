@@ -17,8 +17,9 @@
 
 namespace rptdem::engine {
 
-// 2: adaptive kappa state; 3: kappa, owned by the simulation, stored with its clocks.
-inline constexpr std::uint32_t checkpoint_version = 3;
+// 2: adaptive kappa state; 3: kappa, owned by the simulation, stored with its clocks;
+// 4: the kappa controller's whole memory (settled start, rate anchors, collapse).
+inline constexpr std::uint32_t checkpoint_version = 4;
 /// Oldest version load() accepts: version 1 did not store kappa, so a run restarted from it
 /// could not know the RPT time scale it was at.
 inline constexpr std::uint32_t checkpoint_min_version = 2;
@@ -148,19 +149,36 @@ void load(Sim& s, R& r) {
   if (r.version() == 2) s.set_kappa(r.template get<double>());  // stored after the record
 }
 
+/// The controller's memory in archive order, for both directions (M is kappa_memory or
+/// const kappa_memory; `a(x)` one field).
+template <class M, class A>
+void memory_fields(M& m, A&& a) {
+  a(m.kappa); a(m.sum); a(m.n); a(m.changes);
+  a(m.settled); a(m.t_settled); a(m.e_settled);
+  a(m.t_a); a(m.e_a); a(m.t_b); a(m.e_b); a(m.time_scale); a(m.rise_time);
+  a(m.over); a(m.over_t); a(m.over_e); a(m.collapse_t); a(m.collapse_e);
+  a(m.last_t); a(m.last_e);
+}
+
 template <class Sim, class W>
 void save(const protocol<Sim>& p, W& w) {
   w.put(p.index); w.put(p.stage_step); w.put(p.stage_t0); w.put(p.ramp_from);
   w.put(static_cast<std::uint8_t>(p.started)); w.put(static_cast<std::uint8_t>(p.static_reached));
-  w.put(p.kappa_now); w.put(p.adapt_sum); w.put(p.adapt_n); w.put(p.adapt_changes);
+  memory_fields(p.control, [&w](const auto& x) { w.put(x); });
 }
 template <class Sim, class R>
 void load(protocol<Sim>& p, R& r) {
   r.get(p.index); r.get(p.stage_step); r.get(p.stage_t0); r.get(p.ramp_from);
   p.started = r.template get<std::uint8_t>() != 0;
   p.static_reached = r.template get<std::uint8_t>() != 0;
-  if (r.version() >= 2) {  // version 1 had no adaptive kappa: it stays off
-    r.get(p.kappa_now); r.get(p.adapt_sum); r.get(p.adapt_n); r.get(p.adapt_changes);
+  p.control = kappa_memory{};
+  auto& m = p.control;
+  if (r.version() >= 4) {
+    memory_fields(m, [&r](auto& x) { r.get(x); });
+  } else if (r.version() >= 2) {
+    // Versions 2-3 kept the rule's state only: a stage resumed from them finds its settled
+    // start again at its next quasi-static window.
+    r.get(m.kappa); r.get(m.sum); r.get(m.n); r.get(m.changes);
   }
 }
 

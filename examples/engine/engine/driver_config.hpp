@@ -45,7 +45,10 @@ inline void declare_bound_keys(io::schema& s, const bound_key_defaults& d) {
   s.integer("sample.seed", 1, "-", "seed of the grain placement", non_negative());
   s.real("sample.sigma0", 1e5, "Pa", "isotropic stress of equilibration before installation", positive());
   s.integer("sample.grow_steps", d.grow_steps, "-", "steps of the radius expansion", positive());
-  s.integer("sample.settle_max", d.settle_max, "-", "step limit of each genesis equilibration", positive());
+  s.integer("sample.settle_max", d.settle_max, "-", "safety step limit of each genesis equilibration (genesis ends at rest: sample.settle_tolerance and sample.settle_ratio)", positive());
+  s.integer("sample.pack_steps", 0, "-", "step limit of the frictionless packing before the equilibration (it densifies the sample; a frictionless assembly rattles, so it ends at this limit unless at rest first); 0 = sample.settle_max / 4", non_negative());
+  s.real("sample.settle_tolerance", 0.01, "-", "genesis is at rest once every face holds sigma0 within this share ...", in_range(1e-6, 0.5));
+  s.real("sample.settle_ratio", 1e-3, "-", "... and R_u is below this (the quasi-static limit, theory §5.6)", in_range(1e-9, 0.1));
   // Contact laws (theory §2, 3, 4).
   s.real("lm.emod", d.lm_emod, "Pa", "LM effective modulus E*", positive());
   s.real("lm.kratio", 2.0, "-", "LM stiffness ratio kn/ks", positive());
@@ -107,6 +110,9 @@ genesis_spec<Dim> genesis_from(const io::config& c, const vec<Dim>& size) {
   g.sigma0 = c.get<double>("sample.sigma0");
   g.grow_steps = static_cast<std::uint64_t>(c.get<std::int64_t>("sample.grow_steps"));
   g.settle_max = static_cast<std::uint64_t>(c.get<std::int64_t>("sample.settle_max"));
+  g.pack_max = static_cast<std::uint64_t>(c.get<std::int64_t>("sample.pack_steps"));
+  g.stress_tolerance = c.get<double>("sample.settle_tolerance");
+  g.static_ratio = c.get<double>("sample.settle_ratio");
   return g;
 }
 

@@ -31,6 +31,7 @@ struct genesis_spec {
   double stress_tolerance = 5e-3;    ///< relative deviation of each face from sigma0 [-]
   std::uint64_t settle_min = 2000;
   std::uint64_t settle_max = 200000;
+  std::uint64_t pack_max = 0;        ///< frictionless packing step limit; 0 = settle_max / 4
   double servo_v_max = 0.0;          ///< > 0: servo speed limit [m/s]; 0 = the axis default
   bool frictionless = true;          ///< grain friction off during genesis (dense packing)
 
@@ -146,7 +147,7 @@ genesis_report radius_expansion(Sim& s, const genesis_spec<Sim::dim>& g, box<Sim
   if (g.frictionless) {
     stage<Sim> pack = settle;
     pack.name = "genesis: frictionless packing at sigma0";
-    pack.max_steps = g.settle_max / 4;
+    pack.max_steps = g.pack_max > 0 ? g.pack_max : g.settle_max / 4;
     pr.stages.push_back(pack);
     settle.on_start = [&](Sim& sim) {
       std::get<0>(sim.params).mu = mu_grains;

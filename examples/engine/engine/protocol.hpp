@@ -10,6 +10,7 @@
 #include "engine/kappa_adapt.hpp"
 #include "engine/simulation.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -62,12 +63,9 @@ class protocol {
   std::vector<double> ramp_from;   ///< servo targets at the stage start, per axis setting
   bool started = false;            ///< current stage's start actions done
   bool static_reached = false;
-  /// Adaptive stages: the controller's last decision (0 = not adapting); the kappa in force
-  /// is the simulation's.
-  double kappa_now = 0.0;
-  double adapt_sum = 0.0;          ///< adaptive stages: utilisation summed over the window
-  std::uint64_t adapt_n = 0;       ///< adaptive stages: samples in the window
-  std::uint64_t adapt_changes = 0; ///< adaptive stages: kappa changes in the current stage
+  /// Adaptive stages: the controller's memory (its kappa is the last decision; the kappa in
+  /// force is the simulation's).
+  kappa_memory control;
 
   bool done() const { return index >= stages.size(); }
 
@@ -128,39 +126,31 @@ class protocol {
       if (a.mode == drive::servo && !(a.ramp_fraction > 0.0)) c.target = a.target;
     }
     if (st.on_start) st.on_start(s);
-    kappa_now = 0.0;
-    adapt_sum = 0.0;
-    adapt_n = 0;
-    adapt_changes = 0;
+    control = kappa_memory{};
     if (st.adapt.enabled()) {
       st.adapt.validate();
-      kappa_now = st.adapt.start(s.kappa());
+      control = st.adapt.begin(s.kappa());
     }
     started = true;
   }
 
   void set_kappa(Sim& s) const {
-    if (s.kappa() != kappa_now) s.set_kappa(kappa_now);
+    if (s.kappa() != control.kappa) s.set_kappa(control.kappa);
   }
 
   // Also re-applies the controller's kappa should a host action have changed it.
   void adapt_before(Sim& s, const stage<Sim>& st) {
     set_kappa(s);
     if (stage_step % st.adapt.sample_every == 0) {
-      adapt_sum += st.adapt.measure(s);
-      ++adapt_n;
+      control.sum += st.adapt.measure(s);
+      ++control.n;
     }
   }
 
   void adapt_after(Sim& s, const stage<Sim>& st) {
-    if (stage_step % st.adapt.every != 0 || adapt_n == 0) return;
-    const double k = st.adapt.next(kappa_now, adapt_sum / static_cast<double>(adapt_n),
-                                   s.t_rpt - stage_t0);
-    adapt_sum = 0.0;
-    adapt_n = 0;
-    if (k == kappa_now) return;
-    kappa_now = k;
-    ++adapt_changes;
+    if (stage_step % st.adapt.every != 0 || control.n == 0) return;
+    const double e = st.adapt.strain ? st.adapt.strain(s) : std::nan("");
+    st.adapt.decide(control, s.t_rpt - stage_t0, e);
     set_kappa(s);
   }
 
