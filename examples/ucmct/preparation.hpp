@@ -38,6 +38,16 @@ inline void genesis(sim_t& s, const rptdem::io::config& cfg, const kappa_setting
   // differing only in kappa.hold_max start from the same bonded sample (kappa convergence).
   s.set_kappa(kappa.genesis);
   c.genesis = engine::radius_expansion(s, g, c.box);
+  // Bonds installed into a sample that is not at rest lock in its unbalanced stress.
+  if (!c.genesis.static_reached)
+    throw io::config_error(
+        "sample.settle_max", "config",
+        "genesis did not come to rest within sample.settle_max = " +
+            std::to_string(g.settle_max) + " steps per equilibration (worst face " +
+            io::format_double(100.0 * c.genesis.stress_error) + " % off sigma0, tolerance " +
+            io::format_double(100.0 * g.stress_tolerance) + " %; R_u " +
+            io::format_double(s.unbalanced_ratio()) + ", limit " +
+            io::format_double(g.static_ratio) + "): raise it, or loosen sample.settle_tolerance");
   c.install = engine::install_hybrid<1>(s, engine::install_from(cfg));
   s.compute_forces();
   c.box.size0 = c.box.size(s);  // strains of the tests are measured from the installed sample
