@@ -7,6 +7,7 @@ add_library(rptdem_creep_signature_lib STATIC
   creep_signature/history.cpp
   creep_signature/smoothing.cpp
   creep_signature/linear_view.cpp
+  creep_signature/stats.cpp
   creep_signature/analysis.cpp
   creep_signature/requirements.cpp
   creep_signature/report.cpp

@@ -26,15 +26,6 @@ std::string fmt(double v) {
   return os.str();
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return nan;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2 == 1) return *mid;
-  const double hi = *mid;
-  return 0.5 * (hi + *std::max_element(v.begin(), mid));
-}
-
 // Failure criteria that need no rate: the flag column, non-finite strain, the failure
 // strain, the servo criterion (from the time the load is on, t_hold). The earliest one wins.
 failure_result direct_failure(const stage_rows& s, const analysis_options& opt, double t_hold) {
@@ -165,37 +156,6 @@ void analysis_options::validate() const {
   if (grid_intervals < 20)
     throw parameter_error("grid_intervals", static_cast<double>(grid_intervals), "-",
                           "must be >= 20");
-}
-
-double rank_correlation(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size() || a.size() < 3) return nan;
-  auto ranks = [](const std::vector<double>& x) {
-    std::vector<std::size_t> idx(x.size());
-    std::iota(idx.begin(), idx.end(), std::size_t{0});
-    std::sort(idx.begin(), idx.end(), [&](std::size_t i, std::size_t j) { return x[i] < x[j]; });
-    std::vector<double> r(x.size());
-    for (std::size_t i = 0; i < idx.size();) {
-      std::size_t j = i;
-      while (j + 1 < idx.size() && x[idx[j + 1]] == x[idx[i]]) ++j;
-      const double avg = 0.5 * static_cast<double>(i + j) + 1.0;  // ties share the mean rank
-      for (std::size_t k = i; k <= j; ++k) r[idx[k]] = avg;
-      i = j + 1;
-    }
-    return r;
-  };
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!std::isfinite(a[i]) || !std::isfinite(b[i])) return nan;
-  const auto ra = ranks(a), rb = ranks(b);
-  const double n = static_cast<double>(a.size());
-  const double mean = 0.5 * (n + 1.0);
-  double sab = 0.0, saa = 0.0, sbb = 0.0;
-  for (std::size_t i = 0; i < ra.size(); ++i) {
-    sab += (ra[i] - mean) * (rb[i] - mean);
-    saa += (ra[i] - mean) * (ra[i] - mean);
-    sbb += (rb[i] - mean) * (rb[i] - mean);
-  }
-  if (!(saa > 0.0) || !(sbb > 0.0)) return nan;
-  return sab / std::sqrt(saa * sbb);
 }
 
 stage_rows sorted_by_time(const stage_rows& in) {
@@ -390,22 +350,13 @@ stress_dependence_result stress_dependence(const std::vector<stage_result>& stag
   }
   sd.stages_used = x.size();
   if (x.size() >= 2) {
-    const double n = static_cast<double>(x.size());
-    const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n;
-    const double my = std::accumulate(y.begin(), y.end(), 0.0) / n;
-    double sxx = 0.0, sxy = 0.0, syy = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      sxx += (x[i] - mx) * (x[i] - mx);
-      sxy += (x[i] - mx) * (y[i] - my);
-      syy += (y[i] - my) * (y[i] - my);
-    }
-    if (sxx > 0.0) {
-      sd.slope = sxy / sxx;
-      sd.intercept = my - sd.slope * mx;
-      // R^2 of a least-squares line = squared Pearson correlation (undefined for constant y).
-      sd.r2 = syy > 0.0 ? (sxy * sxy) / (sxx * syy) : nan;
-    } else {
+    const line_fit f = fit_line(x, y);
+    if (std::isnan(f.slope)) {
       sd.notes.push_back("all stages have the same stress: no fit");
+    } else {
+      sd.slope = f.slope;
+      sd.intercept = f.intercept;
+      sd.r2 = f.r2;  // R^2 of a least-squares line = squared Pearson correlation
     }
   }
   sd.pass = sd.stages_used >= opt.stress_stages_min && sd.slope > 0.0 &&

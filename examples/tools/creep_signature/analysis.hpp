@@ -10,6 +10,7 @@
 #pragma once
 
 #include "creep_signature/history.hpp"
+#include "creep_signature/stats.hpp"
 
 #include <cstddef>
 #include <limits>
@@ -177,9 +178,5 @@ stress_dependence_result stress_dependence(const std::vector<stage_result>& stag
 
 /// Splits the history by stage, analyses each stage, then the stress dependence.
 analysis_result analyse(const history& h, const analysis_options& opt);
-
-/// Spearman rank correlation (average ranks for ties); NaN if either series is constant or
-/// the sizes differ or are < 3.
-double rank_correlation(const std::vector<double>& a, const std::vector<double>& b);
 
 }  // namespace rptdem::tools
