@@ -8,6 +8,10 @@ add_library(rptdem_creep_signature_lib STATIC
   creep_signature/smoothing.cpp
   creep_signature/linear_view.cpp
   creep_signature/stats.cpp
+  creep_signature/log_bins.cpp
+  creep_signature/quasi_static.cpp
+  creep_signature/creep_phases.cpp
+  creep_signature/stress_trends.cpp
   creep_signature/analysis.cpp
   creep_signature/requirements.cpp
   creep_signature/report.cpp
@@ -63,8 +67,8 @@ if(RPTDEM_BUILD_TESTS)
             --cracks cracks --stress stress_MPa --quiet)
   set(_good --require primary:0-3 --require secondary:all --require tertiary:4
             --require failure:4 --require no-failure:0-3 --require no-tertiary:0-3
-            --require crack-burst:4 --require damage-correlation:4
-            --require stress-dependence --require creep-strain-increasing)
+            --require crack-burst:4 --require damage-correlation:4 --require hold-coupling:0-3
+            --require stress-exponent --require creep-per-step)
   rptdem_cli_test(met 0 ${_csv} ${_base} ${_good})
   rptdem_cli_test(met_noisy 0 ${_noisy} ${_base} ${_good})
   rptdem_cli_test(no_requirement 0 ${_csv} ${_base})
@@ -77,6 +81,10 @@ if(RPTDEM_BUILD_TESTS)
   rptdem_cli_test(bad_requirement 2 ${_csv} ${_base} --require primery:0)
   rptdem_cli_test(bad_option 2 ${_csv} ${_base} --window-fraction -1)
   rptdem_cli_test(no_arguments 2)
+  # The first criteria's names are retired: an error naming the replacement.
+  rptdem_cli_test(retired_requirement 2 ${_csv} ${_base} --require stress-dependence)
+  rptdem_cli_test(kappa_without_floor 2 ${_csv} ${_base} --kappa stage)
+  rptdem_cli_test(two_histories 2 ${_csv} ${_noisy} ${_base})
 
   # rptdem_history_mean on the two CSVs above (stage 4 failed in both, so it is left out);
   # the checker then finds the mean's hold stages still primary and secondary.
@@ -96,8 +104,8 @@ if(RPTDEM_BUILD_TESTS)
   rptdem_mean_test(one_history 2 ${_csv} ${_mean_cols})
   rptdem_mean_test(missing_column 2 ${_csv} ${_noisy} --time time_s --strain eps)
   rptdem_cli_test(mean_met 0 ${_mean} ${_base} --require primary:0-3 --require secondary:0-3
-                  --require no-tertiary:all --require creep-strain-increasing
-                  --require stress-dependence)
+                  --require no-tertiary:all --require hold-coupling:0-3
+                  --require creep-per-step --require stress-exponent)
   set_tests_properties(creep_signature_cli_mean_met PROPERTIES
                        FIXTURES_REQUIRED "creep_signature_csv;history_mean_csv")
 endif()

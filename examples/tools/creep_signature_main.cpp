@@ -51,11 +51,23 @@ int main(int argc, char** argv) {
 
   app.add_option("history", file, "history CSV (header line, comma-separated)")->required();
   add_column_options(app, cols);
+  app.add_option("--kappa", cols.kappa,
+                 "kappa column: rows at --kappa-floor are not quasi-static (theory §7.2.0)");
+  app.add_option("--kappa-floor", opt.kappa_floor,
+                 "the run's lowest allowed kappa (needed with --kappa)");
+  app.add_option("--quasi-static-ratio", opt.quasi_static_ratio,
+                 "rows with the --unbalanced column above this are not quasi-static")
+      ->capture_default_str();
+  app.add_option("--stress-per-mpa", opt.stress_per_mpa,
+                 "1 MPa in the stress column's unit (1e6 for Pa): trends per MPa of load step")
+      ->capture_default_str();
+  app.add_option("--bins-per-decade", opt.bins_per_decade, "log bins per decade (>= 5)")
+      ->capture_default_str();
   app.add_flag("--single-stage", single_stage, "no stage column: the history is stage 0");
   app.add_option("--failure-strain", opt.failure_strain, "strain that counts as failure");
   app.add_option("--require", require,
                  "SIGNATURE[:STAGES], e.g. primary:0-3 tertiary:4 failure:last no-failure:0-3 "
-                 "stress-dependence (repeatable)");
+                 "stress-exponent:1-3 (repeatable)");
   app.add_option("--output,-o", output, "also write the JSON verdict to this file");
   app.add_flag("--quiet,-q", quiet, "no summary on stderr");
   app.add_option("--window-fraction", opt.window_fraction, "smoothing window / T_k")
@@ -74,6 +86,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   return run_tool(app, argc, argv, "rptdem_creep_signature", [&] {
+    if (!cols.kappa.empty() && std::isnan(opt.kappa_floor))
+      throw input_error("--kappa " + cols.kappa + " needs --kappa-floor, the run's lowest "
+                        "allowed kappa (the UCMCT's kappa.hold_min)");
     if (single_stage) cols.stage.clear();
     opt.validate();
     std::vector<requirement> reqs;

@@ -54,6 +54,7 @@ inline double antiderivative(const synthetic::curve& c, double x) {
     case k::log_primary: return c.a * ((c.tau + x) * std::log1p(x / c.tau) - x);
     case k::burgers: return c.a * (x + c.tau * std::exp(-x / c.tau)) + 0.5 * c.b * x * x;
     case k::linear: return 0.5 * c.b * x * x;
+    case k::power: return c.a * std::pow(x, c.m + 1.0) / (c.m + 1.0);
     case k::three_stage:
       return c.a * ((c.tau + x) * std::log1p(x / c.tau) - x) + 0.5 * c.b * x * x +
              c.c * (std::pow(c.t_f - x, 1.0 - c.p) / (c.p - 1.0) - x * std::pow(c.t_f, -c.p));

@@ -103,7 +103,7 @@ TEST_CASE("ensemble mean: aligned at each run's load on, the mean of the closed 
 
 TEST_CASE("ensemble mean: the checker reads the written mean; its creep strain is the mean's") {
   const auto m = ensemble_mean({make_run(run_a), make_run(run_b)}, aligned());
-  column_names names{"t_h", "eps", "stage", "failed", "n", "sigma", "sigma_target", ""};
+  column_names names{"t_h", "eps", "stage", "failed", "n", "sigma", "sigma_target", "", ""};
   std::ostringstream os;
   write_ensemble_csv(os, m, names, {"a.csv", "b.csv"});
   std::istringstream is(os.str());
@@ -198,7 +198,7 @@ TEST_CASE("ensemble mean: with static_ratio each run is aligned where it settles
 
   // The checker on the written mean, with the same ratio, starts the hold at its first row
   // (every run settled there) and finds the mean of the runs' creep from where they settled.
-  column_names names{"t_h", "eps", "stage", "failed", "n", "sigma", "sigma_target", "ru"};
+  column_names names{"t_h", "eps", "stage", "failed", "n", "sigma", "sigma_target", "ru", ""};
   std::ostringstream os;
   write_ensemble_csv(os, m, names, {"a.csv", "b.csv"});
   std::istringstream is(os.str());

@@ -102,7 +102,7 @@ TEST_CASE("cracks following the strain: rank correlation 1, burst at failure") {
   CHECK(r.cracks.burst);
   CHECK(r.cracks.burst_ratio >= 10.0);
   // The burst ratio is the strain-rate ratio scaled by K / K.
-  CHECK(r.cracks.peak_rate == doctest::Approx(1e6 * r.tertiary.rate_end).epsilon(1e-6));
+  CHECK(r.cracks.peak_rate == doctest::Approx(1e6 * r.linear.tertiary.rate_end).epsilon(1e-6));
 }
 
 TEST_CASE("cracks against the strain: no correlation, no burst") {

@@ -69,13 +69,13 @@ TEST_CASE("noise: verdicts of the exact curves survive Gaussian noise of 1e-6 st
         const auto t = syn::uniform_times(e.t_end, rows);
         const auto r = analyse_stage(make_stage(e.c, t, 1e-6, seed), opt);
         REQUIRE(r.analysed);
-        CHECK(r.primary.pass == e.primary);
-        CHECK(r.secondary.pass);
-        CHECK(r.tertiary.pass == e.tertiary);
+        CHECK(r.linear.primary.pass == e.primary);
+        CHECK(r.linear.secondary.pass);
+        CHECK(r.linear.tertiary.pass == e.tertiary);
         CHECK(r.failure.failed == e.failure);
         // The early rate is far above the noise: within 5 % of the noise-free estimate.
         const double clean = test::smoothed_rate(e.c, 0.05 * e.t_end, 0.01 * e.t_end);
-        CHECK(r.primary.rate_early == doctest::Approx(clean).epsilon(0.05));
+        CHECK(r.linear.primary.rate_early == doctest::Approx(clean).epsilon(0.05));
       }
     }
   }
@@ -86,11 +86,11 @@ TEST_CASE("uneven sampling: same verdicts, same rates as uniform sampling") {
     CAPTURE(e.name);
     const auto r = analyse_stage(make_stage(e.c, syn::uneven_times(e.t_end, 2001, 11)), opt);
     REQUIRE(r.analysed);
-    CHECK(r.primary.pass == e.primary);
-    CHECK(r.secondary.pass);
-    CHECK(r.tertiary.pass == e.tertiary);
+    CHECK(r.linear.primary.pass == e.primary);
+    CHECK(r.linear.secondary.pass);
+    CHECK(r.linear.tertiary.pass == e.tertiary);
     CHECK(r.failure.failed == e.failure);
-    CHECK(r.primary.rate_early ==
+    CHECK(r.linear.primary.rate_early ==
           doctest::Approx(test::smoothed_rate(e.c, 0.05 * e.t_end, 0.01 * e.t_end))
               .epsilon(2e-3));
   }
@@ -104,7 +104,7 @@ TEST_CASE("rows out of time order are sorted before the analysis") {
     std::swap(shuffled.strain[i], shuffled.strain[i + 1]);
   }
   const auto a = analyse_stage(s, opt), b = analyse_stage(shuffled, opt);
-  CHECK(a.primary.ratio == doctest::Approx(b.primary.ratio).epsilon(1e-12));
+  CHECK(a.linear.primary.ratio == doctest::Approx(b.linear.primary.ratio).epsilon(1e-12));
   CHECK(a.rate_min == doctest::Approx(b.rate_min).epsilon(1e-12));
 }
 
@@ -112,9 +112,9 @@ TEST_CASE("few rows: the stage is reported, not analysed, and nothing is claimed
   const auto r = analyse_stage(make_stage(cases[0].c, {0.0, 1.0, 2.0, 3.0}), opt);
   CHECK(r.rows == 4);
   CHECK_FALSE(r.analysed);
-  CHECK_FALSE(r.primary.pass);
-  CHECK_FALSE(r.secondary.pass);
-  CHECK_FALSE(r.tertiary.pass);
+  CHECK_FALSE(r.linear.primary.pass);
+  CHECK_FALSE(r.linear.secondary.pass);
+  CHECK_FALSE(r.linear.tertiary.pass);
   CHECK_FALSE(r.failure.failed);
   CHECK_FALSE(r.notes.empty());
   // No time span at all.
@@ -136,11 +136,11 @@ TEST_CASE("zero rate (no creep): no signature, no NaN in the decisions") {
   const auto r = analyse_stage(s, opt);
   REQUIRE(r.analysed);
   CHECK(r.rate_min == 0.0);
-  CHECK_FALSE(r.primary.pass);
-  CHECK_FALSE(r.primary.ratio_infinite);
-  CHECK_FALSE(r.secondary.pass);  // the band needs a positive mean rate
-  CHECK_FALSE(r.tertiary.pass);
-  CHECK(std::isnan(r.tertiary.rise_ratio));
+  CHECK_FALSE(r.linear.primary.pass);
+  CHECK_FALSE(r.linear.primary.ratio_infinite);
+  CHECK_FALSE(r.linear.secondary.pass);  // the band needs a positive mean rate
+  CHECK_FALSE(r.linear.tertiary.pass);
+  CHECK(std::isnan(r.linear.tertiary.rise_ratio));
   CHECK_FALSE(r.failure.failed);
 }
 
@@ -148,9 +148,9 @@ TEST_CASE("negative rates (recovery): no creep signature") {
   const auto r = analyse_stage(make_stage(syn::log_primary(-1e-3, 1.0), syn::uniform_times(T, 501)), opt);
   REQUIRE(r.analysed);
   CHECK(r.rate_min < 0.0);
-  CHECK_FALSE(r.primary.pass);
-  CHECK_FALSE(r.secondary.pass);
-  CHECK_FALSE(r.tertiary.pass);
+  CHECK_FALSE(r.linear.primary.pass);
+  CHECK_FALSE(r.linear.secondary.pass);
+  CHECK_FALSE(r.linear.tertiary.pass);
   CHECK_FALSE(r.failure.failed);
 }
 
@@ -164,7 +164,7 @@ TEST_CASE("creep that stops: rate at T/2 is zero, primary ratio infinite") {
   s.strain = y;
   const auto r = analyse_stage(s, opt);
   REQUIRE(r.analysed);
-  CHECK(std::abs(r.primary.rate_mid) <= 1e-12 * r.primary.rate_early);
-  CHECK((r.primary.ratio_infinite || r.primary.ratio > 1e6));
-  CHECK(r.primary.pass);
+  CHECK(std::abs(r.linear.primary.rate_mid) <= 1e-12 * r.linear.primary.rate_early);
+  CHECK((r.linear.primary.ratio_infinite || r.linear.primary.ratio > 1e6));
+  CHECK(r.linear.primary.pass);
 }

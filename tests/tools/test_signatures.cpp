@@ -43,21 +43,21 @@ TEST_CASE("log-time primary curve: primary yes (ratio (tau+T/2)/(tau+T/20)), ter
   const double smoothed = test::smoothed_rate(log_curve, 0.05 * T, h) /
                           test::smoothed_rate(log_curve, 0.5 * T, h);
   CHECK(smoothed == doctest::Approx(exact).epsilon(0.03));
-  CHECK(r.primary.ratio == doctest::Approx(smoothed).epsilon(interpolation_error));
-  CHECK(r.primary.rate_early ==
+  CHECK(r.linear.primary.ratio == doctest::Approx(smoothed).epsilon(interpolation_error));
+  CHECK(r.linear.primary.rate_early ==
         doctest::Approx(test::smoothed_rate(log_curve, 0.05 * T, h)).epsilon(interpolation_error));
-  CHECK(r.primary.monotone);
-  CHECK(r.primary.pass);
-  CHECK_FALSE(r.tertiary.pass);
-  CHECK_FALSE(r.tertiary.accelerating);
+  CHECK(r.linear.primary.monotone);
+  CHECK(r.linear.primary.pass);
+  CHECK_FALSE(r.linear.tertiary.pass);
+  CHECK_FALSE(r.linear.tertiary.accelerating);
   // The rate only falls, so its minimum is at the end: rise ratio 1.
-  CHECK(r.tertiary.rise_ratio == doctest::Approx(1.0).epsilon(1e-9));
+  CHECK(r.linear.tertiary.rise_ratio == doctest::Approx(1.0).epsilon(1e-9));
   CHECK(r.rate_min == doctest::Approx(log_curve.rate(T)).epsilon(1e-3));
   CHECK_FALSE(r.failure.failed);
   // The late part of log creep is flat enough for the +-30 % band of the secondary criterion.
   const double sec = test::exact_secondary_fraction(log_curve, T, opt.secondary_band);
-  CHECK(r.secondary.length_fraction == doctest::Approx(sec).epsilon(0.03));
-  CHECK(r.secondary.pass == (sec >= 0.2));
+  CHECK(r.linear.secondary.length_fraction == doctest::Approx(sec).epsilon(0.03));
+  CHECK(r.linear.secondary.pass == (sec >= 0.2));
 }
 
 TEST_CASE("Burgers primary + secondary curve: secondary over the steady part") {
@@ -73,29 +73,29 @@ TEST_CASE("Burgers primary + secondary curve: secondary over the steady part") {
   CHECK(test::smoothed_rate(burgers_curve, 0.05 * T, h) /
             test::smoothed_rate(burgers_curve, 0.5 * T, h) ==
         doctest::Approx(smoothed).epsilon(1e-9));
-  CHECK(r.primary.ratio == doctest::Approx(smoothed).epsilon(interpolation_error));
-  CHECK(r.primary.pass);
+  CHECK(r.linear.primary.ratio == doctest::Approx(smoothed).epsilon(interpolation_error));
+  CHECK(r.linear.primary.pass);
   const double sec = test::exact_secondary_fraction(burgers_curve, T, opt.secondary_band);
   REQUIRE(sec > 0.8);  // the Kelvin term is below 30 % of b after ~5 tau
-  CHECK(r.secondary.pass);
-  CHECK(r.secondary.length_fraction == doctest::Approx(sec).epsilon(0.02));
-  CHECK(r.secondary.mean_rate == doctest::Approx(1e-5).epsilon(0.05));
+  CHECK(r.linear.secondary.pass);
+  CHECK(r.linear.secondary.length_fraction == doctest::Approx(sec).epsilon(0.02));
+  CHECK(r.linear.secondary.mean_rate == doctest::Approx(1e-5).epsilon(0.05));
   CHECK(r.rate_min == doctest::Approx(1e-5).epsilon(1e-3));
-  CHECK_FALSE(r.tertiary.pass);
+  CHECK_FALSE(r.linear.tertiary.pass);
   CHECK_FALSE(r.failure.failed);
 }
 
 TEST_CASE("pure linear creep: no primary, secondary over the whole stage, no tertiary") {
   const auto r = analyse_stage(make_stage(linear_curve, syn::uniform_times(T, 501)), opt);
   REQUIRE(r.analysed);
-  CHECK(r.primary.ratio == doctest::Approx(1.0).epsilon(1e-9));
-  CHECK_FALSE(r.primary.pass);
-  CHECK_FALSE(r.primary.monotone);
-  CHECK(r.secondary.pass);
-  CHECK(r.secondary.length_fraction == doctest::Approx(1.0).epsilon(1e-12));
-  CHECK(r.secondary.mean_rate == doctest::Approx(1e-5).epsilon(1e-9));
+  CHECK(r.linear.primary.ratio == doctest::Approx(1.0).epsilon(1e-9));
+  CHECK_FALSE(r.linear.primary.pass);
+  CHECK_FALSE(r.linear.primary.monotone);
+  CHECK(r.linear.secondary.pass);
+  CHECK(r.linear.secondary.length_fraction == doctest::Approx(1.0).epsilon(1e-12));
+  CHECK(r.linear.secondary.mean_rate == doctest::Approx(1e-5).epsilon(1e-9));
   CHECK(r.rate_min == doctest::Approx(1e-5).epsilon(1e-9));
-  CHECK_FALSE(r.tertiary.pass);
+  CHECK_FALSE(r.linear.tertiary.pass);
   CHECK_FALSE(r.failure.failed);
   CHECK(r.creep_strain == doctest::Approx(1e-5 * T * (1 - opt.ramp_fraction)).epsilon(1e-9));
 }
@@ -115,12 +115,12 @@ TEST_CASE("three-stage curve cut at failure (flag): tertiary and failure") {
   CHECK(r.t_rate_min == doctest::Approx(t_min).epsilon(0.1));
   // Exact rise at the cut: rate(100)/min ~ 30; the one-sided end estimate sees less.
   REQUIRE(three_curve.rate(T) / min_rate > 25.0);
-  CHECK(r.tertiary.rise_ratio >= opt.tertiary_rise_min);
-  CHECK(r.tertiary.rise_ratio <= three_curve.rate(T) / min_rate * 1.01);
-  CHECK(r.tertiary.accelerating);
-  CHECK(r.tertiary.pass);
+  CHECK(r.linear.tertiary.rise_ratio >= opt.tertiary_rise_min);
+  CHECK(r.linear.tertiary.rise_ratio <= three_curve.rate(T) / min_rate * 1.01);
+  CHECK(r.linear.tertiary.accelerating);
+  CHECK(r.linear.tertiary.pass);
   const double sec = test::exact_secondary_fraction(three_curve, T, opt.secondary_band);
-  CHECK(r.secondary.pass == (sec >= 0.2));
+  CHECK(r.linear.secondary.pass == (sec >= 0.2));
 }
 
 TEST_CASE("three-stage curve without a flag: failure by strain divergence (5.6 4(i))") {
@@ -138,14 +138,14 @@ TEST_CASE("three-stage curve without a flag: failure by strain divergence (5.6 4
   // The analysis ends at the last row at or before the failure time (rows every 0.05).
   CHECK(r.t_end <= r.failure.time);
   CHECK(r.t_end > r.failure.time - 0.05 - 1e-9);
-  CHECK(r.tertiary.pass);
+  CHECK(r.linear.tertiary.pass);
 }
 
 TEST_CASE("stable creep never triggers divergence failure or tertiary") {
   for (const auto& c : {log_curve, burgers_curve, linear_curve}) {
     const auto r = analyse_stage(make_stage(c, syn::uniform_times(T, 1001)), opt);
     CHECK_FALSE(r.failure.failed);
-    CHECK_FALSE(r.tertiary.pass);
+    CHECK_FALSE(r.linear.tertiary.pass);
   }
 }
 
@@ -157,9 +157,9 @@ TEST_CASE("a step up to a faster steady rate is not tertiary (no acceleration at
   for (double t : s.time) s.strain.push_back(t < 50.0 ? 1e-5 * t : 5e-4 + 2e-4 * (t - 50.0));
   const auto r = analyse_stage(s, opt);
   REQUIRE(r.analysed);
-  CHECK(r.tertiary.rise_ratio == doctest::Approx(20.0).epsilon(1e-6));
-  CHECK_FALSE(r.tertiary.accelerating);
-  CHECK_FALSE(r.tertiary.pass);
+  CHECK(r.linear.tertiary.rise_ratio == doctest::Approx(20.0).epsilon(1e-6));
+  CHECK_FALSE(r.linear.tertiary.accelerating);
+  CHECK_FALSE(r.linear.tertiary.pass);
 }
 
 TEST_CASE("primary needs a monotone decrease: a reloading bump fails it despite the ratio") {
@@ -172,7 +172,7 @@ TEST_CASE("primary needs a monotone decrease: a reloading bump fails it despite 
   for (double t : s.time) s.strain.push_back(log_curve.strain(t) + (t > 30.0 ? kelvin.strain(t - 30.0) : 0.0));
   const auto r = analyse_stage(s, opt);
   REQUIRE(r.analysed);
-  CHECK(r.primary.ratio >= opt.primary_ratio_min);
-  CHECK_FALSE(r.primary.monotone);
-  CHECK_FALSE(r.primary.pass);
+  CHECK(r.linear.primary.ratio >= opt.primary_ratio_min);
+  CHECK_FALSE(r.linear.primary.monotone);
+  CHECK_FALSE(r.linear.primary.pass);
 }

@@ -1,5 +1,5 @@
-// Multistage analysis (stress dependence, theory §7.2), --require specs and the JSON
-// verdict structure.
+// Multistage analysis (the first criteria's stress fit, kept as an informative figure),
+// --require specs and the JSON verdict structure.
 #include "creep_signature/report.hpp"
 #include "helpers.hpp"
 
@@ -83,7 +83,7 @@ TEST_CASE("stress dependence: off the exponential, too few stages, non-positive 
   }
 }
 
-TEST_CASE("stress dependence over chosen stages (stress-dependence:1-3)") {
+TEST_CASE("stress dependence over chosen stages: stress_dependence(stages, opt, {1, 2, 3})") {
   // Stage 0 creeps 5x faster than the exponential through stages 1-3 (a first stage loaded
   // from zero): over all four stages the fit fails and creep strain is not increasing; over
   // stages 1-3 the line is exact (slope k, R^2 = 1).
@@ -93,22 +93,18 @@ TEST_CASE("stress dependence over chosen stages (stress-dependence:1-3)") {
   const auto a = analyse(multistage(rates), analysis_options{});
   CHECK_FALSE(a.stress.pass);
   CHECK_FALSE(a.stress.creep_strain_increasing);
-  auto run = [&](const char* spec) { return check(parse_requirement(spec), a); };
-  CHECK_FALSE(run("stress-dependence").met);
-  const auto sub = run("stress-dependence:1-3");
-  CHECK(sub.met);
-  CHECK(sub.stages == std::vector<long>{1, 2, 3});
-  REQUIRE(sub.fit.has_value());
-  CHECK(sub.fit->stage_ids == std::vector<long>{1, 2, 3});
-  CHECK(sub.fit->slope == doctest::Approx(k).epsilon(1e-6));
-  CHECK(sub.fit->r2 == doctest::Approx(1.0).epsilon(1e-9));
-  CHECK_FALSE(run("creep-strain-increasing").met);
-  CHECK(run("creep-strain-increasing:1-3").met);
-  CHECK_FALSE(run("no-stress-dependence:1-3").met);
-  CHECK_FALSE(run("stress-dependence:1-2").met);  // two stages: fewer than stress_stages_min
-  const auto missing = run("stress-dependence:1-3,7");
-  CHECK_FALSE(missing.met);
-  CHECK(missing.missing_stages == std::vector<long>{7});
+  const auto sub = stress_dependence(a.stages, a.options, {1, 2, 3});
+  CHECK(sub.pass);
+  CHECK(sub.stage_ids == std::vector<long>{1, 2, 3});
+  CHECK(sub.slope == doctest::Approx(k).epsilon(1e-6));
+  CHECK(sub.r2 == doctest::Approx(1.0).epsilon(1e-9));
+  CHECK(sub.creep_strain_increasing);
+  CHECK_FALSE(stress_dependence(a.stages, a.options, {1, 2}).pass);  // < stress_stages_min
+  // Its requirement names are retired, each naming its replacement (theory §7.2.2).
+  CHECK_THROWS_WITH_AS(parse_requirement("stress-dependence:1-3"),
+                       doctest::Contains("use stress-exponent"), input_error);
+  CHECK_THROWS_WITH_AS(parse_requirement("no-creep-strain-increasing"),
+                       doctest::Contains("use creep-per-step"), input_error);
 }
 
 TEST_CASE("requirements: grammar") {
@@ -120,12 +116,13 @@ TEST_CASE("requirements: grammar") {
   CHECK(r.stages[0].hi == 3);
   CHECK(r.stages[1].lo == 5);
   CHECK(r.stages[2].k == stage_selector::kind::last);
-  CHECK(parse_requirement("stress-dependence").sig == signature::stress_dependence);
-  CHECK(parse_requirement("stress-dependence").stages.empty());  // every stage
-  CHECK(parse_requirement("creep-strain-increasing:1-3").stages[0].hi == 3);
+  CHECK(parse_requirement("stress-exponent").sig == signature::stress_exponent);
+  CHECK(parse_requirement("stress-exponent").stages.empty());  // every stage
+  CHECK(parse_requirement("creep-per-step:1-3").stages[0].hi == 3);
   CHECK(parse_requirement("tertiary:all").stages[0].k == stage_selector::kind::all);
   for (const char* bad : {"primery:0", "primary", "primary:", "primary:a", "primary:3-1",
-                          "stress-dependence:", "tertiary:1-x", "failure:0,,1"})
+                          "stress-exponent:", "tertiary:1-x", "failure:0,,1",
+                          "stress-dependence", "creep-strain-increasing:1-3"})
     CHECK_THROWS_AS(parse_requirement(bad), input_error);
 }
 
@@ -135,6 +132,7 @@ TEST_CASE("requirements: met, failed, missing and unanalysed stages") {
     stage_result s;
     s.id = id;
     s.analysed = id != 2;
+    s.primary.evaluated = true;
     s.primary.pass = id == 0;
     s.failure.failed = false;
     a.stages.push_back(s);
@@ -155,8 +153,8 @@ TEST_CASE("requirements: met, failed, missing and unanalysed stages") {
   CHECK_FALSE(run("no-failure:all").met);  // stage 2 is not analysed
   CHECK(run("primary:first").met);
   CHECK_FALSE(run("primary:last").met);
-  CHECK_FALSE(run("stress-dependence").met);  // no stress column: not evaluated
-  CHECK_FALSE(run("stress-dependence:0-1").met);
+  CHECK_FALSE(run("stress-exponent").met);  // no stress column: not evaluated
+  CHECK_FALSE(run("creep-per-step:0-1").met);
 }
 
 TEST_CASE("JSON verdict: structure, nulls for undefined numbers, verdict from requirements") {
@@ -167,7 +165,7 @@ TEST_CASE("JSON verdict: structure, nulls for undefined numbers, verdict from re
                                        check(parse_requirement("primary:0"), a)};
   const auto j = make_report({"h.csv", h.columns}, opt, a, reqs);
   CHECK(j.at("tool") == "rptdem_creep_signature");
-  CHECK(j.at("format_version") == 1);
+  CHECK(j.at("format_version") == 2);
   CHECK(j.at("input").at("time_column") == "t");
   CHECK(j.at("input").at("failure_column").is_null());
   CHECK(j.at("criteria").at("window_fraction") == 0.02);

@@ -2,8 +2,12 @@
 // theory §5.6 item 4 and 5.4 (servo).
 #include "creep_signature/analysis.hpp"
 
+#include "creep_signature/creep_phases.hpp"
+#include "creep_signature/format.hpp"
+
 #include "creep_signature/linear_view.hpp"
 #include "creep_signature/smoothing.hpp"
+#include "creep_signature/stress_trends.hpp"
 
 #include <rptdem/core/parameter_error.hpp>
 
@@ -18,13 +22,6 @@ namespace rptdem::tools {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 // Failure criteria that need no rate: the flag column, non-finite strain, the failure
 // strain, the servo criterion (from the time the load is on, t_hold). The earliest one wins.
@@ -73,6 +70,22 @@ failure_result direct_failure(const stage_rows& s, const analysis_options& opt, 
   return f;
 }
 
+// What the quasi-static part leaves out, in the stage's notes.
+void note_quasi_static(stage_result& r) {
+  const auto& q = r.quasi_static;
+  if (!q.evaluated) return;
+  if (!(q.time > 0.0))
+    r.notes.push_back("no quasi-static row after the hold start: the creep phases are not judged");
+  if (q.tail_rows > 0 && !q.collapse.present)
+    r.notes.push_back("the stage ends in " + std::to_string(q.tail_rows) +
+                      " rows that are not quasi-static: its quasi-static part ends at t = " +
+                      fmt(q.t_end));
+  if (q.collapse.present)
+    r.notes.push_back(std::string(q.collapse.dynamic ? "dynamic collapse" : "non-quasi-static end") +
+                      " from t = " + fmt(q.t_end) + " to failure: " +
+                      std::to_string(q.collapse.rows) + " rows, strain " + fmt(q.collapse.strain) +
+                      " (the failure event, not creep)");
+}
 
 crack_result cracks(const stage_rows& rows, const rate_view& v, const secondary_result& sec,
                     const analysis_options& opt, std::vector<std::string>& notes) {
@@ -156,6 +169,23 @@ void analysis_options::validate() const {
   if (grid_intervals < 20)
     throw parameter_error("grid_intervals", static_cast<double>(grid_intervals), "-",
                           "must be >= 20");
+  if (!(bins_per_decade >= 5.0) || !std::isfinite(bins_per_decade))
+    throw parameter_error("bins_per_decade", bins_per_decade, "1/decade",
+                          "must be >= 5 (theory §7.2 conventions)");
+  in_range("bin_start", bin_start, "-", 1e-9, 1.0);
+  if (!(bin_start < primary_early))
+    throw parameter_error("bin_start", bin_start, "-", "must be < primary_early");
+  if (min_bin_rows < 2)
+    throw parameter_error("min_bin_rows", static_cast<double>(min_bin_rows), "-", "must be >= 2");
+  in_range("primary_rank_max", primary_rank_max, "-", -1.0, 1.0);
+  in_range("primary_exponent_min", primary_exponent_min, "-", 0.0, 10.0);
+  in_range("quasi_static_ratio", quasi_static_ratio, "-", 1e-12, 1.0);
+  if (!std::isnan(kappa_floor)) positive("kappa_floor", kappa_floor, "-");
+  in_range("hold_coupling_min", hold_coupling_min, "-", -1.0, 1.0);
+  in_range("step_tolerance", step_tolerance, "-", 0.0, 1.0);
+  positive("creep_step_ratio_min", creep_step_ratio_min, "-");
+  in_range("stress_exponent_min", stress_exponent_min, "-", -100.0, 100.0);
+  positive("stress_per_mpa", stress_per_mpa, "stress unit");
 }
 
 stage_rows sorted_by_time(const stage_rows& in) {
@@ -172,7 +202,7 @@ stage_rows sorted_by_time(const stage_rows& in) {
   };
   return {in.id,          permute(in.time),   permute(in.strain), permute(in.failure_flag),
           permute(in.cracks), permute(in.stress), permute(in.stress_target),
-          permute(in.unbalanced)};
+          permute(in.unbalanced), permute(in.kappa)};
 }
 
 stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
@@ -269,8 +299,12 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
       r.hold_settled = true;
     }
   }
+  r.quasi_static = quasi_static_part(s.time, s.strain, s.unbalanced, s.kappa, r.t_hold, v.t1,
+                                     r.failure.failed,
+                                     {opt.quasi_static_ratio, opt.kappa_floor});
+  note_quasi_static(r);
   // Unsmoothed: most primary strain comes within a window of the load (docs/creep_signature.md).
-  r.creep_strain = v.strain->raw(v.t1) - v.strain->raw(r.t_hold);
+  r.creep_strain = v.strain->raw(r.quasi_static.t_end) - v.strain->raw(r.t_hold);
   if (!s.stress.empty()) {
     std::vector<double> hold, all;
     for (std::size_t i = 0; i < s.time.size() && s.time[i] <= v.t1; ++i) {
@@ -280,10 +314,9 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
     }
     r.stress = median(hold.empty() ? all : hold);
   }
-  r.primary = primary(v, opt);
-  r.secondary = secondary(v, opt);
-  r.tertiary = tertiary(v, opt);
-  if (!s.cracks.empty()) r.cracks = cracks(s, v, r.secondary, opt, r.notes);
+  r.linear = {primary(v, opt), secondary(v, opt), tertiary(v, opt)};
+  if (!s.cracks.empty()) r.cracks = cracks(s, v, r.linear.secondary, opt, r.notes);
+  judge_creep_phases(s, opt, r);
   return r;
 }
 
@@ -319,6 +352,7 @@ std::vector<stage_rows> split_stages(const history& h) {
     if (!h.stress.empty()) s.stress.push_back(h.stress[i]);
     if (!h.stress_target.empty()) s.stress_target.push_back(h.stress_target[i]);
     if (!h.unbalanced.empty()) s.unbalanced.push_back(h.unbalanced[i]);
+    if (!h.kappa.empty()) s.kappa.push_back(h.kappa[i]);
   }
   std::vector<stage_rows> out;
   for (auto& entry : by_stage) out.push_back(std::move(entry.second));
@@ -376,17 +410,42 @@ stress_dependence_result stress_dependence(const std::vector<stage_result>& stag
   return sd;
 }
 
+// Each stage's load step: its stress less the previous stage's; the first stage's, less the
+// stress of its own first row (the stress it was loaded from).
+void set_load_steps(const std::vector<stage_rows>& rows, std::vector<stage_result>& stages) {
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    double before = std::numeric_limits<double>::quiet_NaN();
+    if (k > 0) {
+      before = stages[k - 1].stress;
+    } else {
+      const stage_rows first = sorted_by_time(rows[0]);
+      for (double x : first.stress)
+        if (std::isfinite(x)) {
+          before = x;
+          break;
+        }
+    }
+    stages[k].load_step = stages[k].stress - before;
+  }
+}
+
 analysis_result analyse(const history& h, const analysis_options& opt) {
   opt.validate();
   analysis_result out;
   out.rows_read = h.rows_read;
   out.rows_dropped = h.rows_dropped;
   out.malformed_rows = h.malformed_rows;
-  for (const auto& rows : split_stages(h)) out.stages.push_back(analyse_stage(rows, opt));
+  if (!h.kappa.empty() && std::isnan(opt.kappa_floor))
+    throw input_error("the kappa column '" + h.columns.kappa +
+                      "' needs the run's lowest allowed kappa (--kappa-floor)");
+  const auto rows = split_stages(h);
+  for (const auto& r : rows) out.stages.push_back(analyse_stage(r, opt));
 
   out.options = opt;
   if (h.stress.empty()) return out;
+  set_load_steps(rows, out.stages);
   out.stress = stress_dependence(out.stages, opt);
+  out.trends = stress_trends(out.stages, opt);
   return out;
 }
 

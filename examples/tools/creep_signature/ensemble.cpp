@@ -2,6 +2,7 @@
 #include "creep_signature/ensemble.hpp"
 
 #include "creep_signature/analysis.hpp"
+#include "creep_signature/format.hpp"
 #include "creep_signature/smoothing.hpp"
 
 #include <rptdem/core/parameter_error.hpp>
@@ -15,13 +16,6 @@
 
 namespace rptdem::tools {
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 bool all_finite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });

@@ -111,6 +111,7 @@ history make_history(const table& t, const column_names& names) {
   const auto* stress = optional(names.stress, "the stress (--stress)");
   const auto* target = optional(names.stress_target, "the stress target (--stress-target)");
   const auto* unbalanced = optional(names.unbalanced, "the unbalanced-force ratio (--unbalanced)");
+  const auto* kappa = optional(names.kappa, "kappa (--kappa)");
 
   for (std::size_t r = 0; r < t.rows; ++r) {
     const double st = stage ? (*stage)[r] : 0.0;
@@ -133,6 +134,7 @@ history make_history(const table& t, const column_names& names) {
     if (stress) h.stress.push_back((*stress)[r]);
     if (target) h.stress_target.push_back((*target)[r]);
     if (unbalanced) h.unbalanced.push_back((*unbalanced)[r]);
+    if (kappa) h.kappa.push_back((*kappa)[r]);
   }
   if (h.time.empty())
     throw input_error("no usable row: every row has a NaN or empty '" + names.time + "', '" +

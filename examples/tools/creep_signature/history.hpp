@@ -46,6 +46,7 @@ struct column_names {
   std::string stress;              ///< stage stress (any unit)
   std::string stress_target;       ///< servo target of the stress (same unit)
   std::string unbalanced;          ///< unbalanced-force ratio R_u [-] (settled hold start)
+  std::string kappa;               ///< RPT time scale kappa [-] (quasi-static part)
 };
 
 /// The history, row-aligned, after dropping rows without a usable time, strain or stage.
@@ -58,6 +59,7 @@ struct history {
   std::vector<double> stress;        ///< empty when not given
   std::vector<double> stress_target; ///< empty when not given
   std::vector<double> unbalanced;    ///< empty when not given
+  std::vector<double> kappa;         ///< empty when not given
   std::size_t rows_read = 0;
   std::size_t rows_dropped = 0;      ///< NaN time, strain or stage
   std::size_t malformed_rows = 0;

@@ -19,6 +19,7 @@ struct report_input {
 
 nlohmann::json to_json(const stage_result& s);
 nlohmann::json to_json(const stress_dependence_result& s);
+nlohmann::json to_json(const stress_trend_result& t);
 nlohmann::json to_json(const requirement_result& r);
 nlohmann::json to_json(const analysis_options& o);
 

@@ -1,6 +1,8 @@
 // creep_signature/requirements.cpp: see requirements.hpp.
 #include "creep_signature/requirements.hpp"
 
+#include "creep_signature/stress_trends.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <set>
@@ -19,8 +21,26 @@ constexpr named names[] = {
     {"failure", signature::failure},
     {"crack-burst", signature::crack_burst},
     {"damage-correlation", signature::damage_correlation},
-    {"stress-dependence", signature::stress_dependence},
-    {"creep-strain-increasing", signature::creep_strain_increasing},
+    {"hold-coupling", signature::hold_coupling},
+    {"creep-per-step", signature::creep_per_step},
+    {"stress-exponent", signature::stress_exponent},
+};
+
+// The first criteria's names, and why they went (theory §7.2.4).
+struct retired {
+  const char* name;
+  const char* replacement;
+  const char* why;
+};
+constexpr retired retired_names[] = {
+    {"stress-dependence", "stress-exponent",
+     "ln(rate_min) linear in stress is not a prediction of this model (theory §7.2.4); "
+     "theory §7.2.2 (ii') asks the log-creep coefficient per MPa of load step to follow "
+     "sigma^n with n >= 2"},
+    {"creep-strain-increasing", "creep-per-step",
+     "creep strain over all stages need not grow with stress after a larger first load step "
+     "(theory §7.2.4); theory §7.2.2 (i') asks creep strain per MPa of load step to rise "
+     "over the equal-step stages"},
 };
 
 [[noreturn]] void bad(const std::string& spec, const std::string& why) {
@@ -56,20 +76,21 @@ stage_selector parse_item(const std::string& spec, const std::string& item) {
 // Whether the signature is present in an analysed stage; nullopt-like: `known` false when
 // the stage could not be analysed for it.
 bool present(signature sig, const stage_result& s, bool& known) {
-  known = s.analysed;
+  auto judged = [&](bool evaluated, bool value) {
+    known = s.analysed && evaluated;
+    return value;
+  };
   switch (sig) {
-    case signature::primary: return s.primary.pass;
-    case signature::secondary: return s.secondary.pass;
-    case signature::tertiary: return s.tertiary.pass;
+    case signature::primary: return judged(s.primary.evaluated, s.primary.pass);
+    case signature::secondary: return judged(s.secondary.evaluated, s.secondary.pass);
+    case signature::tertiary: return judged(s.tertiary.evaluated, s.tertiary.pass);
     case signature::failure:
       known = s.analysed || s.failure.failed;  // a flagged failure needs no rates
       return s.failure.failed;
-    case signature::crack_burst:
-      known = s.analysed && s.cracks.evaluated;
-      return s.cracks.burst;
+    case signature::crack_burst: return judged(s.cracks.evaluated, s.cracks.burst);
     case signature::damage_correlation:
-      known = s.analysed && s.cracks.evaluated;
-      return s.cracks.correlated;
+      return judged(s.coupling.evaluated, s.coupling.correlated);
+    case signature::hold_coupling: return judged(s.coupling.evaluated, s.coupling.hold_coupled);
     default: known = false; return false;
   }
 }
@@ -83,7 +104,7 @@ const char* to_string(signature s) {
 }
 
 bool is_global(signature s) {
-  return s == signature::stress_dependence || s == signature::creep_strain_increasing;
+  return s == signature::creep_per_step || s == signature::stress_exponent;
 }
 
 requirement parse_requirement(const std::string& spec) {
@@ -95,6 +116,9 @@ requirement parse_requirement(const std::string& spec) {
     r.negated = true;
     name = name.substr(3);
   }
+  for (const auto& old : retired_names)
+    if (name == old.name)
+      bad(spec, "'" + name + "' is retired: " + old.why + "; use " + old.replacement);
   const auto it = std::find_if(std::begin(names), std::end(names),
                                [&](const named& n) { return name == n.name; });
   if (it == std::end(names)) {
@@ -122,10 +146,12 @@ requirement parse_requirement(const std::string& spec) {
 requirement_result check(const requirement& r, const analysis_result& a) {
   requirement_result out;
   out.req = r;
+  auto trend_met = [&](const stress_trend_result& t) {
+    const bool value = r.sig == signature::creep_per_step ? t.creep_pass : t.exponent_pass;
+    return t.evaluated && (value != r.negated);
+  };
   if (is_global(r.sig) && r.stages.empty()) {
-    const auto& sd = a.stress;
-    const bool value = r.sig == signature::stress_dependence ? sd.pass : sd.creep_strain_increasing;
-    out.met = sd.evaluated && (value != r.negated);
+    out.met = trend_met(a.trends);
     return out;
   }
   std::set<long> want, have;
@@ -152,11 +178,9 @@ requirement_result check(const requirement& r, const analysis_result& a) {
   }
   out.stages.assign(want.begin(), want.end());
   if (is_global(r.sig)) {
-    if (!a.stress.evaluated) return out;  // no stress column: not met
-    out.fit = stress_dependence(a.stages, a.options, out.stages);
-    const bool value =
-        r.sig == signature::stress_dependence ? out.fit->pass : out.fit->creep_strain_increasing;
-    out.met = !out.stages.empty() && out.missing_stages.empty() && (value != r.negated);
+    if (!a.trends.evaluated) return out;  // no stress column: not met
+    out.trend = stress_trends(a.stages, a.options, out.stages);
+    out.met = !out.stages.empty() && out.missing_stages.empty() && trend_met(*out.trend);
     return out;
   }
   for (const auto& s : a.stages) {

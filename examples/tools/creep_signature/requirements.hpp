@@ -1,10 +1,12 @@
 // creep_signature/requirements.hpp: the --require specs the CLI checks against an analysis.
-// Grammar: SIGNATURE[:STAGES], SIGNATURE = [no-]primary | secondary | tertiary | failure |
-// crack-burst | damage-correlation (per stage; STAGES required) or [no-]stress-dependence |
-// creep-strain-increasing (across stages; without STAGES over every stage, with STAGES over
-// those: theory §7.2 asks the fit "over >= 3 stages"). STAGES = comma list of N, N-M,
-// first, last, all (stage ids of the stage column). Example: primary:0-3 tertiary:4
-// failure:last no-failure:0-3 stress-dependence:1-3.
+// Grammar: [no-]SIGNATURE[:STAGES], SIGNATURE = primary | secondary | tertiary | failure |
+// crack-burst | damage-correlation | hold-coupling (per stage, theory §7.2.1 and the holds'
+// coupling of 7.2.2; STAGES required) or creep-per-step | stress-exponent (across stages,
+// theory §7.2.2 (i'), (ii'); without STAGES over every stage, with STAGES over those).
+// STAGES = comma list of N, N-M, first, last, all (stage ids of the stage column). Example:
+// primary:0-3 tertiary:4 failure:last no-failure:0-3 stress-exponent:1-3. The first
+// criteria's stress-dependence and creep-strain-increasing are retired: naming one is an
+// error that names its replacement.
 #pragma once
 
 #include "creep_signature/analysis.hpp"
@@ -22,8 +24,9 @@ enum class signature {
   failure,
   crack_burst,
   damage_correlation,
-  stress_dependence,
-  creep_strain_increasing
+  hold_coupling,
+  creep_per_step,
+  stress_exponent
 };
 const char* to_string(signature s);
 bool is_global(signature s);
@@ -51,8 +54,8 @@ struct requirement_result {
   std::vector<long> failed_stages;      ///< analysed, but the requirement does not hold
   std::vector<long> missing_stages;     ///< requested ids with no row in the history
   std::vector<long> unanalysed_stages;  ///< too few rows to tell: counts as not met
-  /// A signature across stages restricted to STAGES: its fit over those stages.
-  std::optional<stress_dependence_result> fit;
+  /// A signature across stages restricted to STAGES: the trends over those stages.
+  std::optional<stress_trend_result> trend;
 };
 
 requirement_result check(const requirement& r, const analysis_result& a);
