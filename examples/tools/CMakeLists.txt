@@ -12,6 +12,7 @@ add_library(rptdem_creep_signature_lib STATIC
   creep_signature/quasi_static.cpp
   creep_signature/creep_phases.cpp
   creep_signature/stress_trends.cpp
+  creep_signature/table.cpp
   creep_signature/analysis.cpp
   creep_signature/requirements.cpp
   creep_signature/report.cpp
@@ -50,15 +51,25 @@ if(RPTDEM_BUILD_TESTS)
                        PROPERTIES FIXTURES_SETUP creep_signature_csv)
 
   # rptdem_cli_test(name expected_exit_code args...): the CLI on one of the CSVs above.
+  # A verdict printed as JSON must agree with the exit code; with --table or --tally (no
+  # JSON) the last argument after OUTPUT is a regular expression stdout must match.
   function(rptdem_cli_test name rc)
-    string(REPLACE ";" "|" _args "${ARGN}")
+    set(_cmd ${ARGN})
+    set(_match "")
+    list(FIND _cmd OUTPUT _at)
+    if(_at GREATER -1)
+      math(EXPR _next "${_at} + 1")
+      list(GET _cmd ${_next} _match)
+      list(SUBLIST _cmd 0 ${_at} _cmd)
+    endif()
+    string(REPLACE ";" "|" _args "${_cmd}")
     set(_json OFF)
-    if(rc LESS 2)
+    if(rc LESS 2 AND _match STREQUAL "")
       set(_json ON)  # a verdict is printed: check it is JSON and agrees with the exit code
     endif()
     add_test(NAME creep_signature_cli_${name}
              COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:rptdem_creep_signature>|${_args}"
-                     -DEXPECT=${rc} -DJSON=${_json}
+                     -DEXPECT=${rc} -DJSON=${_json} "-DMATCH=${_match}"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit.cmake)
     set_tests_properties(creep_signature_cli_${name} PROPERTIES
                          FIXTURES_REQUIRED creep_signature_csv)
@@ -85,6 +96,29 @@ if(RPTDEM_BUILD_TESTS)
   rptdem_cli_test(retired_requirement 2 ${_csv} ${_base} --require stress-dependence)
   rptdem_cli_test(kappa_without_floor 2 ${_csv} ${_base} --kappa stage)
   rptdem_cli_test(two_histories 2 ${_csv} ${_noisy} ${_base})
+  # The table: one line per stage and signature, then the verdict.
+  rptdem_cli_test(table_met 0 ${_csv} ${_base} ${_good} --table
+                  OUTPUT "4      tertiary +met +rise [0-9.]+x eps_min.*verdict: pass \\(11 of 11")
+  rptdem_cli_test(table_unmet 1 ${_csv} ${_base} --require tertiary:0 --table
+                  OUTPUT "0      tertiary +NOT MET.*verdict: fail \\(0 of 1")
+  # The tally of several runs' verdicts (theory §7.2.2: >= 4 of 5 seeds).
+  set(_v1 ${CMAKE_CURRENT_BINARY_DIR}/verdict_met.json)
+  set(_v2 ${CMAKE_CURRENT_BINARY_DIR}/verdict_unanalysed.json)
+  rptdem_cli_test(verdict_met 0 ${_csv} ${_base} ${_good} -o ${_v1})
+  # Too few rows to analyse any stage: every per-stage requirement is unmet.
+  rptdem_cli_test(verdict_unanalysed 1 ${_noisy} ${_base} ${_good} --min-rows 1000 -o ${_v2})
+  set_tests_properties(creep_signature_cli_verdict_met creep_signature_cli_verdict_unanalysed
+                       PROPERTIES FIXTURES_SETUP creep_signature_verdicts)
+  rptdem_cli_test(tally_met 0 ${_v1} ${_v1} --tally
+                  OUTPUT "stress-exponent +met +2 of 2 \\(>= 2\\).*verdict: pass")
+  rptdem_cli_test(tally_one_of_two 1 ${_v1} ${_v2} --tally
+                  OUTPUT "primary:0-3 +NOT MET +1 of 2 \\(>= 2\\); not in [^ ]*verdict_unanalysed.json")
+  rptdem_cli_test(tally_one_enough 0 ${_v1} ${_v2} --tally --min-met 1 OUTPUT "verdict: pass")
+  rptdem_cli_test(tally_min_met_too_large 2 ${_v1} ${_v2} --tally --min-met 3)
+  foreach(_t tally_met tally_one_of_two tally_one_enough tally_min_met_too_large)
+    set_tests_properties(creep_signature_cli_${_t} PROPERTIES
+                         FIXTURES_REQUIRED "creep_signature_csv;creep_signature_verdicts")
+  endforeach()
 
   # rptdem_history_mean on the two CSVs above (stage 4 failed in both, so it is left out);
   # the checker then finds the mean's hold stages still primary and secondary.
