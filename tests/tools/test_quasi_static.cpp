@@ -64,6 +64,12 @@ TEST_CASE("a collapse at the kappa floor is the failure event, not tertiary cree
   CHECK(q.collapse.rows == 100);  // the rows after 0.98 T, 0.02 apart
   CHECK(q.collapse.duration == doctest::Approx(T - t_c).epsilon(1e-9));
   CHECK(q.collapse.strain == doctest::Approx(jump + creep.strain(T) - creep.strain(t_c)).epsilon(1e-9));
+  // Every row of it is at the floor: from the first one (0.02 after t_c) to failure.
+  CHECK(q.collapse.floor_duration == doctest::Approx(T - t_c - 0.02).epsilon(1e-9));
+  const double first = t_c + 0.02;
+  CHECK(q.collapse.floor_strain ==
+        doctest::Approx(jump * (T - first) / (T - t_c) + creep.strain(T) - creep.strain(first))
+            .epsilon(1e-9));
   CHECK(r.creep_strain == doctest::Approx(creep.strain(t_c)).epsilon(1e-9));
   // The quasi-static part only decays: its end rate is below the minimum binned rate.
   REQUIRE(r.tertiary.evaluated);

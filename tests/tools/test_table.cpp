@@ -24,7 +24,7 @@ analysis_result two_stages() {
   last.analysed = true;
   last.failure = {true, failure_cause::flag, 32.2, 8.23};
   last.creep_strain = 4.87e-4;
-  last.quasi_static.collapse = {true, true, 180, 1.08, 3.45e-3};
+  last.quasi_static.collapse = {true, true, 180, 1.08, 3.45e-3, 0.0056, 3.1e-3};
   last.tertiary = {true, false, 7e-6, 0.98, false};
   last.quasi_static.time = 7.15;
   last.duration = 8.23;
@@ -46,8 +46,9 @@ TEST_CASE("figures: the numbers each signature is judged on, with their threshol
   CHECK(figure(signature::primary, a.stages[0], a.options) ==
         "ratio 8.5 (>= 3), rho -0.99 (<= -0.8), p 0.68 (>= 0.5)");
   CHECK(figure(signature::failure, a.stages[1], a.options) ==
-        "flag at t_f = 8.23 from the stage start; the last 1.08 a dynamic collapse of strain "
-        "0.00345 (creep strain 0.000487)");
+        "flag at t_f = 8.23 from the stage start, quasi-static for 7.15 (creep strain "
+        "0.000487), then 1.08 not quasi-static (strain 0.00345), of it 0.0056 a dynamic "
+        "collapse at the kappa floor (strain 0.0031)");
   CHECK(figure(signature::tertiary, a.stages[1], a.options) ==
         "rise 0.98x eps_min (>= 10), rising at the end: no, quasi-static 7.15 of 8.23");
   CHECK(figure(signature::failure, a.stages[0], a.options) == "no failure");

@@ -60,9 +60,12 @@ quasi_static_result quasi_static_part(const std::vector<double>& time,
     c.rows = q.tail_rows;
     c.duration = time[rows.back()] - q.t_end;
     c.strain = strain[rows.back()] - strain[rows[last]];
-    for (std::size_t j = last + 1; j < rows.size() && has_u && has_k; ++j)
-      if (unbalanced[rows[j]] > lim.unbalanced_max && at_floor(kappa[rows[j]], lim))
+    for (std::size_t j = last + 1; j < rows.size() && has_u && has_k && !c.dynamic; ++j)
+      if (unbalanced[rows[j]] > lim.unbalanced_max && at_floor(kappa[rows[j]], lim)) {
         c.dynamic = true;
+        c.floor_duration = time[rows.back()] - time[rows[j]];
+        c.floor_strain = strain[rows.back()] - strain[rows[j]];
+      }
   }
   return q;
 }

@@ -25,6 +25,9 @@ struct collapse_result {
   std::size_t rows = 0;   ///< its rows
   double duration = std::numeric_limits<double>::quiet_NaN();  ///< from the part's end to failure
   double strain = std::numeric_limits<double>::quiet_NaN();    ///< its strain, not creep
+  /// From its first row at the kappa floor with R_u above the limit to failure (dynamic).
+  double floor_duration = std::numeric_limits<double>::quiet_NaN();
+  double floor_strain = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct quasi_static_result {

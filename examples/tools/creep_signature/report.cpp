@@ -68,7 +68,9 @@ json to_json(const quasi_static_result& q) {
                         {"dynamic", c.dynamic},
                         {"rows", c.rows},
                         {"duration", num(c.duration)},
-                        {"strain", num(c.strain)}}}};
+                        {"strain", num(c.strain)},
+                        {"floor_duration", num(c.floor_duration)},
+                        {"floor_strain", num(c.floor_strain)}}}};
 }
 
 json to_json(const log_bins& b) {

@@ -32,9 +32,12 @@ std::string failure_figure(const stage_result& s) {
   std::string f = std::string(to_string(s.failure.cause)) + " at t_f = " +
                   g3(s.failure.time_to_failure) + " from the stage start";
   const auto& c = s.quasi_static.collapse;
-  if (c.present)
-    f += "; the last " + g3(c.duration) + " a " + (c.dynamic ? "dynamic collapse" : "non-quasi-static end") +
-         " of strain " + g3(c.strain) + " (creep strain " + g3(s.creep_strain) + ")";
+  if (!c.present) return f;
+  f += ", quasi-static for " + g3(s.quasi_static.time) + " (creep strain " + g3(s.creep_strain) +
+       "), then " + g3(c.duration) + " not quasi-static (strain " + g3(c.strain) + ")";
+  if (c.dynamic)
+    f += ", of it " + g3(c.floor_duration) + " a dynamic collapse at the kappa floor (strain " +
+         g3(c.floor_strain) + ")";
   return f;
 }
 
