@@ -7,10 +7,18 @@
 # Writes OUT/seed_ensemble.csv, one row per seed and stage:
 #   seed,sigma_peak_Pa,E_Pa,nu,stage,stress_ratio,creep_strain,min_strain_rate_per_h,
 #   duration_lab_h,failed
-# prints the mean and sample standard deviation of sigma_peak and E, and checks the creep
-# signatures of each seed (OUT/seed_k/signatures.json) and of the seeds' stage-wise mean
-# (OUT/mean_history.csv, OUT/mean_signatures.json; the stages that held in every seed,
-# each aligned where its load comes on: rptdem_history_mean, docs/creep_signature.md).
+# prints the mean and sample standard deviation of sigma_peak and E, and the verdict of theory
+# §7.2.2 (docs/creep_signature.md, "Per ensemble"):
+# - each seed judged per theory §7.2.1 as scripts/run_example.sh judges a run, plus (iv) no
+#   tertiary creep below 0.7 sigma_peak (OUT/seed_k/signatures.json), and the tally: every
+#   requirement met in >= 4 of 5 seeds (OUT/seed_tally.txt);
+# - the seeds' stage-wise mean (OUT/mean_history.csv: the stages that held in every seed,
+#   each aligned where it settles under its load; rptdem_history_mean): primary, secondary
+#   and damage-strain coupling >= 0.5 in its holds, (i') creep per MPa of load step rising
+#   with stress, (ii') the log-creep coefficient ~ sigma^n with n >= 2, (iv)
+#   (OUT/mean_signatures.json). A failed stage has no common clock, so the mean has no
+#   failure stage: its criteria are judged per seed only. Creep rupture (iii) is
+#   scripts/creep_rupture.sh.
 # A seed whose OUT/seed_k/summary.json exists is not run again, so an interrupted ensemble
 # resumes, and seeds run by hand in parallel (same options, --out OUT/seed_k) are reused.
 #   scripts/seed_ensemble.sh BUILD_DIR OUT_DIR N [--jobs J] [--peaks-from DIR]
@@ -40,8 +48,9 @@ tools="$build/examples/tools"
 for x in "$exe" "$tools/rptdem_creep_signature" "$tools/rptdem_history_mean"; do
   [ -x "$x" ] || { echo "seed_ensemble: $x not found; build it first: cmake --build $build --target rptdem_ucmct rptdem_creep_signature rptdem_history_mean" >&2; exit 2; }
 done
+source "$here/scripts/verdict_args.sh"
 # num FILE KEY: a number from summary.json (one line per key, the keys used here unique there).
-num() { sed -n "s/^ *\"$2\": \([-0-9.eE+]*\),\{0,1\}$/\1/p" "$1"; }
+num() { ucmct_value "$1" "$2"; }
 # The history columns, as scripts/run_example.sh names them.
 cols=(--time t_lab_h --strain axial_strain --stress axial_stress_Pa
       --stress-target stress_target_Pa --cracks cracks_total --failure-column failed
@@ -95,15 +104,9 @@ for k in $(seq 1 "$n"); do
 done
 while [ "$running" -gt 0 ]; do wait -n; running=$((running - 1)); done
 # Creep counted as summary.json counts it: from the load on (creep.load_on_tol), once the
-# specimen has settled under it (creep.static_ratio), with the values the seeds ran with; a
-# seed run before a key existed falls back to its default, saying so.
-setting() {  # setting KEY DEFAULT: seed 1's value of creep.KEY
-  local v j="$out/seed_1/summary.json"
-  v="$(num "$j" "$1")"
-  [ -n "$v" ] || { echo "seed_ensemble: creep.$1 not in $j (an older run); using $2" >&2; v="$2"; }
-  echo "$v"
-}
-hold=(--hold-tolerance "$(setting load_on_tol 0.005)" --static-ratio "$(setting static_ratio 1e-5)")
+# specimen has settled under it (creep.static_ratio), with the values the seeds ran with.
+hold=(--hold-tolerance "$(ucmct_setting "$out/seed_1" load_on_tol 0.005)"
+      --static-ratio "$(ucmct_setting "$out/seed_1" static_ratio 1e-5)")
 histories=()
 for k in $(seq 1 "$n"); do
   d="$out/seed_$k"
@@ -116,9 +119,10 @@ for k in $(seq 1 "$n"); do
   st="$(num "$j" sigma_peak_Pa),$(num "$j" young_modulus_Pa),$(num "$j" poisson_ratio)"
   awk -F, -v k="$k" -v st="$st" 'NR > 1 { print k "," st "," $1 "," $2 "," $6 "," $7 "," $4 "," $9 }' \
     "$d/stages.csv" >> "$csv"
-  # Every stage's signatures, as JSON (no requirement: nothing here decides a verdict).
-  "$tools/rptdem_creep_signature" "$d/history.csv" "${cols[@]}" "${hold[@]}" \
-    --quiet -o "$d/signatures.json" > /dev/null
+  # theory §7.2.1 and (iv), as JSON (the tally below counts them).
+  ucmct_columns "$d"; ucmct_per_run "$d"; ucmct_below "$d" 0.7
+  "$tools/rptdem_creep_signature" "$d/history.csv" "${columns[@]}" "${per_run[@]}" \
+    "${below[@]}" --quiet -o "$d/signatures.json" > /dev/null || true
 done
 # Mean and sample standard deviation over the seeds (one row per seed: its first stage).
 awk -F, 'NR > 1 && $5 == 0 { n++; p += $2; pp += $2 * $2; e += $3; ee += $3 * $3
@@ -129,11 +133,26 @@ awk -F, 'NR > 1 && $5 == 0 { n++; p += $2; pp += $2 * $2; e += $3; ee += $3 * $3
     printf "E: mean %.4g GPa, sd %.3g GPa\n", e / n * 1e-9, se * 1e-9 }' "$csv"
 cat "$csv"
 # Informative, like scripts/run_example.sh: a signature not met does not fail the script.
+verdicts=()
+for k in $(seq 1 "$n"); do verdicts+=("$out/seed_$k/signatures.json"); done
+echo "seed_ensemble: theory §7.2.1 and (iv) per seed, each in >= 4 of 5 seeds (§7.2.2):"
+"$tools/rptdem_creep_signature" --tally "${verdicts[@]}" > "$out/seed_tally.txt" || true
+cat "$out/seed_tally.txt"
 if [ "$n" -ge 2 ]; then
-  "$tools/rptdem_history_mean" "${histories[@]}" "${cols[@]}" "${hold[@]}" \
-    -o "$out/mean_history.csv"
+  # No stage held in every seed (a single-stage rupture run): there is no mean to judge.
+  if ! "$tools/rptdem_history_mean" "${histories[@]}" "${cols[@]}" "${hold[@]}" \
+    -o "$out/mean_history.csv"; then
+    echo "seed_ensemble: no mean history (no stage held in every seed)"
+    exit 0
+  fi
+  ucmct_below "$out/seed_1" 0.7
+  holds=$(( $(wc -l < "$out/seed_1/stages.csv") - 2 ))  # the stages below the last
+  mean=(--require creep-per-step --require stress-exponent "${below[@]}")
+  if [ "$holds" -ge 1 ]; then
+    h=0; [ "$holds" -eq 1 ] || h="0-$((holds - 1))"
+    mean=(--require primary:$h --require secondary:$h --require hold-coupling:$h "${mean[@]}")
+  fi
+  echo "seed_ensemble: theory §7.2.2 on the seeds' mean:"
   "$tools/rptdem_creep_signature" "$out/mean_history.csv" "${cols[@]}" "${hold[@]}" \
-    --require primary:all --require secondary:all --require no-tertiary:all \
-    --require damage-correlation:all --require creep-strain-increasing \
-    --require stress-dependence -o "$out/mean_signatures.json" > /dev/null || true
+    --stress-per-mpa 1e6 "${mean[@]}" --quiet --table -o "$out/mean_signatures.json" || true
 fi
