@@ -2,7 +2,7 @@
 // analytic curves of creep_signature/synthetic.hpp, for the CLI tests (and as a demo input).
 // Stages 0-3: Burgers-like primary + secondary at rising stress; stage 4: three-stage creep
 // cut at failure (flag column). Crack count follows creep strain; the steady rate grows
-// exponentially with stress, as RPT predicts (theory §7.2 stress dependence).
+// exponentially with stress, so the stress trends of theory §7.2.2 (i'), (ii') are met.
 // Usage: rptdem_creep_signature_synth OUT.csv [noise_sigma]
 #include "creep_signature/synthetic.hpp"
 

@@ -133,6 +133,10 @@ TEST_CASE("sparse early rows: bins join until each holds min_bin_rows rows") {
       if (t >= s.bins.lo[j] && t <= s.bins.hi[j]) ++rows;
     CHECK(rows >= 2);
   }
+  // The joined first bins, their rates from segments 0.5 long against a t^(1/3) curve, bias
+  // the fit: p = 0.689 against 2/3 here; the ratio of the late, well-sampled rates is exact.
+  CHECK(s.primary.exponent == doctest::Approx(2.0 / 3.0).epsilon(0.05));
+  CHECK(s.primary.ratio == doctest::Approx(std::pow(10.0, 2.0 / 3.0)).epsilon(1e-3));
 }
 
 TEST_CASE("rate_at: exact between centres for a power law; nearest bin outside") {
