@@ -64,7 +64,8 @@ int run_tally(const std::vector<std::string>& files, std::size_t min_met) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Creep-stage signatures (primary, secondary, tertiary, failure) of a history "
-               "CSV, after theory §7.2; verdict as JSON on stdout."};
+               "CSV, after theory §7.2; verdict as JSON (or --table) on stdout. --tally counts "
+               "several runs' verdicts."};
   std::vector<std::string> inputs;
   column_names cols;
   bool single_stage = false, quiet = false, table = false, tally_mode = false;
@@ -103,7 +104,8 @@ int main(int argc, char** argv) {
                  "stress-exponent:1-3 (repeatable)");
   app.add_option("--output,-o", output, "also write the JSON verdict to this file");
   app.add_flag("--quiet,-q", quiet, "no summary on stderr");
-  app.add_option("--window-fraction", opt.window_fraction, "smoothing window / T_k")
+  app.add_option("--window-fraction", opt.window_fraction,
+                 "smoothing window of the linear-time views / their span")
       ->capture_default_str();
   app.add_option("--monotone-tolerance", opt.monotone_tolerance,
                  "allowed counter-trend in monotone checks, fraction of the rate scale")
