@@ -2,7 +2,12 @@
 // theory §5.6 item 4 and 5.4 (servo).
 #include "creep_signature/analysis.hpp"
 
+#include "creep_signature/creep_phases.hpp"
+#include "creep_signature/format.hpp"
+
+#include "creep_signature/linear_view.hpp"
 #include "creep_signature/smoothing.hpp"
+#include "creep_signature/stress_trends.hpp"
 
 #include <rptdem/core/parameter_error.hpp>
 
@@ -17,67 +22,6 @@ namespace rptdem::tools {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return nan;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2 == 1) return *mid;
-  const double hi = *mid;
-  return 0.5 * (hi + *std::max_element(v.begin(), mid));
-}
-
-// Check points t_a, t_a + h, ..., t_b (the last one exactly t_b): the smoothed rate has no
-// information on scales finer than the window, so trends are judged at that resolution.
-std::vector<double> check_points(double ta, double tb, double h) {
-  std::vector<double> t;
-  if (!(tb > ta)) return {ta};
-  const auto n = static_cast<std::size_t>(std::ceil((tb - ta) / h - 1e-9));
-  for (std::size_t j = 0; j < n; ++j) t.push_back(ta + static_cast<double>(j) * h);
-  t.push_back(tb);
-  return t;
-}
-
-// Decreasing (sign = -1) or increasing (sign = +1) within a tolerance band: every point must
-// lie beyond the running extreme of the points before it, less tol * (largest |rate|), so
-// noise below the band passes and cannot accumulate into a reversed trend.
-bool monotone(const std::vector<double>& r, double sign, double tol) {
-  if (r.size() < 2) return false;
-  double scale = 0.0;
-  for (double x : r) scale = std::max(scale, std::abs(x));
-  if (!(scale > 0.0) || !std::isfinite(scale)) return false;
-  double extreme = sign * r.front();
-  for (std::size_t j = 1; j < r.size(); ++j) {
-    const double x = sign * r[j];
-    if (!(x > extreme - tol * scale)) return false;
-    extreme = std::max(extreme, x);
-  }
-  return sign * (r.back() - r.front()) > 0.0;
-}
-
-struct series {
-  std::vector<double> t, y;
-};
-
-// Rows with t <= t_cut (all if t_cut is NaN) and finite y.
-series cut(const std::vector<double>& t, const std::vector<double>& y, double t_cut) {
-  series s;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (!std::isnan(t_cut) && t[i] > t_cut) break;
-    if (std::isfinite(y[i])) {
-      s.t.push_back(t[i]);
-      s.y.push_back(y[i]);
-    }
-  }
-  return s;
-}
 
 // Failure criteria that need no rate: the flag column, non-finite strain, the failure
 // strain, the servo criterion (from the time the load is on, t_hold). The earliest one wins.
@@ -126,111 +70,21 @@ failure_result direct_failure(const stage_rows& s, const analysis_options& opt, 
   return f;
 }
 
-// Everything that depends on the smoothed rate of the (possibly cut) strain series.
-struct rate_view {
-  double t0 = 0, t1 = 0, span = 0, h = 0;
-  std::vector<double> grid_t, grid_r;
-  std::optional<smoothed_history> strain;
-  double rate_min = nan, t_rate_min = nan;
-  std::size_t g_min = 0;  // grid index of the minimum
-};
-
-rate_view make_view(const series& s, const analysis_options& opt) {
-  rate_view v;
-  v.t0 = s.t.front();
-  v.t1 = s.t.back();
-  v.span = v.t1 - v.t0;
-  v.h = 0.5 * opt.window_fraction * v.span;
-  v.strain.emplace(s.t, s.y, v.h);
-  const std::size_t m = opt.grid_intervals;
-  v.grid_t.resize(m + 1);
-  v.grid_r.resize(m + 1);
-  for (std::size_t g = 0; g <= m; ++g) {
-    const double t = g == m ? v.t1 : v.t0 + v.span * static_cast<double>(g) /
-                                                static_cast<double>(m);
-    v.grid_t[g] = t;
-    v.grid_r[g] = v.strain->rate(t);
-  }
-  const auto it = std::min_element(v.grid_r.begin(), v.grid_r.end());
-  v.g_min = static_cast<std::size_t>(it - v.grid_r.begin());
-  v.rate_min = *it;
-  v.t_rate_min = v.grid_t[v.g_min];
-  return v;
-}
-
-// theory §5.6 4(i): rate above divergence_factor * minimum, after the minimum, and still
-// accelerating. Returns the first such grid time, or NaN.
-double divergence_time(const rate_view& v, const analysis_options& opt) {
-  if (!(v.rate_min > 0.0)) return nan;
-  for (std::size_t g = v.g_min; g < v.grid_t.size(); ++g) {
-    const double t = v.grid_t[g];
-    if (v.grid_r[g] >= opt.divergence_factor * v.rate_min &&
-        v.grid_r[g] > v.strain->rate(t - v.h))
-      return t;
-  }
-  return nan;
-}
-
-primary_result primary(const rate_view& v, const analysis_options& opt) {
-  primary_result p;
-  p.evaluated = true;
-  const double te = v.t0 + opt.primary_early * v.span, tm = v.t0 + opt.primary_mid * v.span;
-  p.rate_early = v.strain->rate(te);
-  p.rate_mid = v.strain->rate(tm);
-  if (p.rate_mid > 0.0) {
-    p.ratio = p.rate_early / p.rate_mid;
-  } else if (p.rate_early > 0.0) {
-    p.ratio_infinite = true;
-  }
-  std::vector<double> r;
-  for (double t : check_points(te, tm, v.h)) r.push_back(v.strain->rate(t));
-  p.monotone = monotone(r, -1.0, opt.monotone_tolerance);
-  p.pass = p.monotone && (p.ratio_infinite || p.ratio >= opt.primary_ratio_min);
-  return p;
-}
-
-secondary_result secondary(const rate_view& v, const analysis_options& opt) {
-  secondary_result s;
-  s.evaluated = true;
-  const auto& t = v.grid_t;
-  const auto& r = v.grid_r;
-  const double lo = 1.0 - opt.secondary_band, hi = 1.0 + opt.secondary_band;
-  double best = 0.0;
-  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-    if (!(r[i] > 0.0)) continue;
-    double rmin = r[i], rmax = r[i], integral = 0.0;
-    for (std::size_t j = i + 1; j < t.size(); ++j) {
-      rmin = std::min(rmin, r[j]);
-      rmax = std::max(rmax, r[j]);
-      // max/min only grows with j: once outside hi/lo no longer interval can qualify.
-      if (!(rmin > 0.0) || rmax * lo > rmin * hi) break;
-      integral += 0.5 * (t[j] - t[j - 1]) * (r[j] + r[j - 1]);
-      const double len = t[j] - t[i];
-      const double mean = integral / len;
-      if (len > best && rmax <= hi * mean && rmin >= lo * mean) {
-        best = len;
-        s.t_begin = t[i];
-        s.t_end = t[j];
-        s.mean_rate = mean;
-      }
-    }
-  }
-  s.length_fraction = best / v.span;
-  s.pass = s.length_fraction >= opt.secondary_length_min * (1.0 - 1e-9);
-  return s;
-}
-
-tertiary_result tertiary(const rate_view& v, const analysis_options& opt) {
-  tertiary_result r;
-  r.evaluated = true;
-  r.rate_end = v.grid_r.back();
-  if (v.rate_min > 0.0) r.rise_ratio = r.rate_end / v.rate_min;
-  std::vector<double> rates;
-  for (double t : check_points(v.t1 - opt.tertiary_tail * v.span, v.t1, v.h))
-    rates.push_back(v.strain->rate(t));
-  r.accelerating = monotone(rates, +1.0, opt.monotone_tolerance);
-  r.pass = r.accelerating && r.rise_ratio >= opt.tertiary_rise_min;
-  return r;
+// What the quasi-static part leaves out, in the stage's notes.
+void note_quasi_static(stage_result& r) {
+  const auto& q = r.quasi_static;
+  if (!q.evaluated) return;
+  if (!(q.time > 0.0))
+    r.notes.push_back("no quasi-static row after the hold start: the creep phases are not judged");
+  if (q.tail_rows > 0 && !q.collapse.present)
+    r.notes.push_back("the stage ends in " + std::to_string(q.tail_rows) +
+                      " rows that are not quasi-static: its quasi-static part ends at t = " +
+                      fmt(q.t_end));
+  if (q.collapse.present)
+    r.notes.push_back(std::string(q.collapse.dynamic ? "dynamic collapse" : "non-quasi-static end") +
+                      " from t = " + fmt(q.t_end) + " to failure: " +
+                      std::to_string(q.collapse.rows) + " rows, strain " + fmt(q.collapse.strain) +
+                      " (the failure event, not creep)");
 }
 
 crack_result cracks(const stage_rows& rows, const rate_view& v, const secondary_result& sec,
@@ -315,37 +169,23 @@ void analysis_options::validate() const {
   if (grid_intervals < 20)
     throw parameter_error("grid_intervals", static_cast<double>(grid_intervals), "-",
                           "must be >= 20");
-}
-
-double rank_correlation(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size() || a.size() < 3) return nan;
-  auto ranks = [](const std::vector<double>& x) {
-    std::vector<std::size_t> idx(x.size());
-    std::iota(idx.begin(), idx.end(), std::size_t{0});
-    std::sort(idx.begin(), idx.end(), [&](std::size_t i, std::size_t j) { return x[i] < x[j]; });
-    std::vector<double> r(x.size());
-    for (std::size_t i = 0; i < idx.size();) {
-      std::size_t j = i;
-      while (j + 1 < idx.size() && x[idx[j + 1]] == x[idx[i]]) ++j;
-      const double avg = 0.5 * static_cast<double>(i + j) + 1.0;  // ties share the mean rank
-      for (std::size_t k = i; k <= j; ++k) r[idx[k]] = avg;
-      i = j + 1;
-    }
-    return r;
-  };
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!std::isfinite(a[i]) || !std::isfinite(b[i])) return nan;
-  const auto ra = ranks(a), rb = ranks(b);
-  const double n = static_cast<double>(a.size());
-  const double mean = 0.5 * (n + 1.0);
-  double sab = 0.0, saa = 0.0, sbb = 0.0;
-  for (std::size_t i = 0; i < ra.size(); ++i) {
-    sab += (ra[i] - mean) * (rb[i] - mean);
-    saa += (ra[i] - mean) * (ra[i] - mean);
-    sbb += (rb[i] - mean) * (rb[i] - mean);
-  }
-  if (!(saa > 0.0) || !(sbb > 0.0)) return nan;
-  return sab / std::sqrt(saa * sbb);
+  if (!(bins_per_decade >= 5.0) || !std::isfinite(bins_per_decade))
+    throw parameter_error("bins_per_decade", bins_per_decade, "1/decade",
+                          "must be >= 5 (theory §7.2 conventions)");
+  in_range("bin_start", bin_start, "-", 1e-9, 1.0);
+  if (!(bin_start < primary_early))
+    throw parameter_error("bin_start", bin_start, "-", "must be < primary_early");
+  if (min_bin_rows < 2)
+    throw parameter_error("min_bin_rows", static_cast<double>(min_bin_rows), "-", "must be >= 2");
+  in_range("primary_rank_max", primary_rank_max, "-", -1.0, 1.0);
+  in_range("primary_exponent_min", primary_exponent_min, "-", 0.0, 10.0);
+  in_range("quasi_static_ratio", quasi_static_ratio, "-", 1e-12, 1.0);
+  if (!std::isnan(kappa_floor)) positive("kappa_floor", kappa_floor, "-");
+  in_range("hold_coupling_min", hold_coupling_min, "-", -1.0, 1.0);
+  in_range("step_tolerance", step_tolerance, "-", 0.0, 1.0);
+  positive("creep_step_ratio_min", creep_step_ratio_min, "-");
+  in_range("stress_exponent_min", stress_exponent_min, "-", -100.0, 100.0);
+  positive("stress_per_mpa", stress_per_mpa, "stress unit");
 }
 
 stage_rows sorted_by_time(const stage_rows& in) {
@@ -362,7 +202,7 @@ stage_rows sorted_by_time(const stage_rows& in) {
   };
   return {in.id,          permute(in.time),   permute(in.strain), permute(in.failure_flag),
           permute(in.cracks), permute(in.stress), permute(in.stress_target),
-          permute(in.unbalanced)};
+          permute(in.unbalanced), permute(in.kappa)};
 }
 
 stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
@@ -459,8 +299,12 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
       r.hold_settled = true;
     }
   }
+  r.quasi_static = quasi_static_part(s.time, s.strain, s.unbalanced, s.kappa, r.t_hold, v.t1,
+                                     r.failure.failed,
+                                     {opt.quasi_static_ratio, opt.kappa_floor});
+  note_quasi_static(r);
   // Unsmoothed: most primary strain comes within a window of the load (docs/creep_signature.md).
-  r.creep_strain = v.strain->raw(v.t1) - v.strain->raw(r.t_hold);
+  r.creep_strain = v.strain->raw(r.quasi_static.t_end) - v.strain->raw(r.t_hold);
   if (!s.stress.empty()) {
     std::vector<double> hold, all;
     for (std::size_t i = 0; i < s.time.size() && s.time[i] <= v.t1; ++i) {
@@ -470,10 +314,9 @@ stage_result analyse_stage(const stage_rows& in, const analysis_options& opt) {
     }
     r.stress = median(hold.empty() ? all : hold);
   }
-  r.primary = primary(v, opt);
-  r.secondary = secondary(v, opt);
-  r.tertiary = tertiary(v, opt);
-  if (!s.cracks.empty()) r.cracks = cracks(s, v, r.secondary, opt, r.notes);
+  r.linear = {primary(v, opt), secondary(v, opt), tertiary(v, opt)};
+  if (!s.cracks.empty()) r.cracks = cracks(s, v, r.linear.secondary, opt, r.notes);
+  judge_creep_phases(s, opt, r);
   return r;
 }
 
@@ -509,6 +352,7 @@ std::vector<stage_rows> split_stages(const history& h) {
     if (!h.stress.empty()) s.stress.push_back(h.stress[i]);
     if (!h.stress_target.empty()) s.stress_target.push_back(h.stress_target[i]);
     if (!h.unbalanced.empty()) s.unbalanced.push_back(h.unbalanced[i]);
+    if (!h.kappa.empty()) s.kappa.push_back(h.kappa[i]);
   }
   std::vector<stage_rows> out;
   for (auto& entry : by_stage) out.push_back(std::move(entry.second));
@@ -540,22 +384,13 @@ stress_dependence_result stress_dependence(const std::vector<stage_result>& stag
   }
   sd.stages_used = x.size();
   if (x.size() >= 2) {
-    const double n = static_cast<double>(x.size());
-    const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n;
-    const double my = std::accumulate(y.begin(), y.end(), 0.0) / n;
-    double sxx = 0.0, sxy = 0.0, syy = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      sxx += (x[i] - mx) * (x[i] - mx);
-      sxy += (x[i] - mx) * (y[i] - my);
-      syy += (y[i] - my) * (y[i] - my);
-    }
-    if (sxx > 0.0) {
-      sd.slope = sxy / sxx;
-      sd.intercept = my - sd.slope * mx;
-      // R^2 of a least-squares line = squared Pearson correlation (undefined for constant y).
-      sd.r2 = syy > 0.0 ? (sxy * sxy) / (sxx * syy) : nan;
-    } else {
+    const line_fit f = fit_line(x, y);
+    if (std::isnan(f.slope)) {
       sd.notes.push_back("all stages have the same stress: no fit");
+    } else {
+      sd.slope = f.slope;
+      sd.intercept = f.intercept;
+      sd.r2 = f.r2;  // R^2 of a least-squares line = squared Pearson correlation
     }
   }
   sd.pass = sd.stages_used >= opt.stress_stages_min && sd.slope > 0.0 &&
@@ -575,17 +410,42 @@ stress_dependence_result stress_dependence(const std::vector<stage_result>& stag
   return sd;
 }
 
+// Each stage's load step: its stress less the previous stage's; the first stage's, less the
+// stress of its own first row (the stress it was loaded from).
+void set_load_steps(const std::vector<stage_rows>& rows, std::vector<stage_result>& stages) {
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    double before = std::numeric_limits<double>::quiet_NaN();
+    if (k > 0) {
+      before = stages[k - 1].stress;
+    } else {
+      const stage_rows first = sorted_by_time(rows[0]);
+      for (double x : first.stress)
+        if (std::isfinite(x)) {
+          before = x;
+          break;
+        }
+    }
+    stages[k].load_step = stages[k].stress - before;
+  }
+}
+
 analysis_result analyse(const history& h, const analysis_options& opt) {
   opt.validate();
   analysis_result out;
   out.rows_read = h.rows_read;
   out.rows_dropped = h.rows_dropped;
   out.malformed_rows = h.malformed_rows;
-  for (const auto& rows : split_stages(h)) out.stages.push_back(analyse_stage(rows, opt));
+  if (!h.kappa.empty() && std::isnan(opt.kappa_floor))
+    throw input_error("the kappa column '" + h.columns.kappa +
+                      "' needs the run's lowest allowed kappa (--kappa-floor)");
+  const auto rows = split_stages(h);
+  for (const auto& r : rows) out.stages.push_back(analyse_stage(r, opt));
 
   out.options = opt;
   if (h.stress.empty()) return out;
+  set_load_steps(rows, out.stages);
   out.stress = stress_dependence(out.stages, opt);
+  out.trends = stress_trends(out.stages, opt);
   return out;
 }
 
