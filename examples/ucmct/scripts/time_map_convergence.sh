@@ -5,7 +5,8 @@
 # the floor of kappa (kappa.hold_min) and the load steps' kappa (kappa.ramp), and multiplies
 # the load steps' length (creep.ramp_steps) by 2^L: the load steps ramp 2^L times slower in
 # DEM time and last as long in lab time. Genesis and the short-term test do not depend on
-# these controls, so every level starts from the same sample and sigma_peak per seed.
+# these controls, so every level starts from the same sample and sigma_peak per seed (the
+# refined levels take level 0's: seed_ensemble.sh --peaks-from).
 # Per level, over the seeds (examples/ucmct/scripts/seed_ensemble.sh runs them and resumes):
 # each hold's mean creep strain, the mean rate on log-spaced bins of the time since the hold's
 # settled start (5 per decade from 1e-3 T_k, the quasi-static part only), and the median time
@@ -48,8 +49,13 @@ for l in $(seq 0 $((levels - 1))); do
     done
     scaled+=(--set "creep.ramp_steps=$(( $(val creep.ramp_steps) * f ))")
   fi
+  # The refined levels reuse level 0's short-term test of each seed (it does not depend on
+  # these controls): the same sigma_peak, the creep stages alone.
+  peaks=()
+  [ "$l" -gt 0 ] && peaks=(--peaks-from "$out/level_0")
   echo "time_map_convergence: level $l ${scaled[*]}"
-  "$here/seed_ensemble.sh" "$build" "$out/level_$l" "$n" --jobs "$jobs" "$@" "${scaled[@]}" > "$out/level_$l.log"
+  "$here/seed_ensemble.sh" "$build" "$out/level_$l" "$n" --jobs "$jobs" "${peaks[@]}" "$@" "${scaled[@]}" \
+    > "$out/level_$l.log"
 done
 
 # Per level and seed, the stage rows of stages.csv (stage,stress_ratio,stress_Pa,
