@@ -1,7 +1,8 @@
 // The conformance suite of the host contract (core/host_contract.hpp), instantiated over
 // every law: the LM and the flat joint, 2D and 3D, with and without RPT. The expectations
 // are physics (Newton's third law, frame indifference, no load no creep) and the contract's
-// own rules (raw storage round trip, i/j swap involution, validation by name).
+// own rules (raw storage round trip, i/j swap involution, validation by name, the friction
+// override, bonds installed with the host's values).
 #include <doctest/doctest.h>
 
 #include "law_fixtures.hpp"
@@ -35,6 +36,9 @@ struct rptdem::host_traits<law_without_swap> {
   static constexpr int doubles = 7;
   static void pack(const law::state&, double*) {}
   static law::state unpack(const double*) { return {}; }
+  static double friction(const law::params&) { return 0.0; }
+  static law::params with_friction(law::params p, double) { return p; }
+  static law::state with_friction(law::state s, double) { return s; }
 };
 
 static_assert(ContactLaw<law_without_traits> && !HostLaw<law_without_traits>);
@@ -49,6 +53,9 @@ static_assert(HostLaw<linear_model<2>> && HostLaw<linear_model<2, no_rpt>>);
 static_assert(HostLaw<linear_model<3>> && HostLaw<linear_model<3, no_rpt>>);
 static_assert(HostLaw<flat_joint_model<2, 2>> && HostLaw<flat_joint_model<2, 2, 1, no_rpt>>);
 static_assert(HostLaw<flat_joint_model<3, 1, 3>> && HostLaw<flat_joint_model<3, 1, 3, no_rpt>>);
+// The flat joint installs bonds, the LM does not.
+static_assert(BondingLaw<flat_joint_model<2, 2>> && BondingLaw<flat_joint_model<3, 1, 3, no_rpt>>);
+static_assert(!BondingLaw<linear_model<2>> && !BondingLaw<linear_model<3, no_rpt>>);
 
 namespace {
 
@@ -227,4 +234,64 @@ TEST_CASE_TEMPLATE("conformance: the contract's stiffness and skip rule are cons
   const auto s0 = Law::initial(p, k);
   const bond_counts b = traits::bonds(s0);
   CHECK(b.now <= b.installed);
+}
+
+TEST_CASE_TEMPLATE("conformance: a friction override is the law's own state at that friction",
+                   Law, RPTDEM_CONFORMANCE_LAWS) {
+  using traits = host_traits<Law>;
+  const auto p = fixture<Law>::params();
+  const double mu = traits::friction(p);
+  REQUIRE(mu > 0.0);
+  const auto p0 = traits::with_friction(p, 0.0);
+  CHECK(traits::friction(p0) == 0.0);
+  CHECK_NOTHROW(p0.validate());
+  CHECK(traits::friction(traits::with_friction(p0, mu)) == mu);
+  // A contact made frictionless, then given the friction back, is the contact the law makes
+  // with that friction: what a host packing frictionless relies on.
+  kin_source<Law::dim> src(51);
+  const auto k = src.next();
+  const auto s = traits::with_friction(Law::initial(p0, k), mu);
+  CHECK(same_bits(packed_state<Law>(s), packed_state<Law>(Law::initial(p, k))));
+}
+
+TEST_CASE_TEMPLATE("conformance: a bond starts as installed and carries the force it is given",
+                   Law, RPTDEM_CONFORMANCE_LAWS) {
+  if constexpr (BondingLaw<Law>) {
+    constexpr int D = Law::dim;
+    using traits = host_traits<Law>;
+    const auto p = fixture<Law>::params();
+    kin_source<D> src(61);
+    auto k = src.next();
+    k.gap = -2e-7;  // closed, at rest, no time passing: nothing may change the carried force
+    k.velocity.setZero();
+    k.spin1 = zero_spin<D>();
+    k.spin2 = zero_spin<D>();
+    k.dt = 0.0;
+    const bond_install<D> mean = traits::bond_defaults(p);
+    CHECK(mean.kind == bond_kind::bonded);
+    CHECK(same_bits(packed_state<Law>(traits::bond(p, k, mean)),
+                    packed_state<Law>(Law::initial(p, k))));
+    const double fscale = fixture<Law>::force_scale(p);
+    vec<D> tangent = vec<D>::Zero();
+    tangent[1] = 1.0;
+    tangent -= tangent.dot(k.normal) * k.normal;
+    tangent.normalize();
+    for (bond_kind kind : {bond_kind::bonded, bond_kind::slit}) {
+      bond_install<D> b = mean;
+      b.kind = kind;
+      b.tensile_strength = 0.5 * mean.tensile_strength;
+      b.force = fscale * (k.normal + 0.1 * tangent);  // compression, shear below any cap
+      const auto s = traits::bond(p, k, b);
+      const bond_counts n = traits::bonds(s);
+      CHECK(n.now == n.installed);
+      CHECK((n.installed > 0) == (kind == bond_kind::bonded));
+      const auto r = Law::evaluate(p, s, k);
+      CHECK((r.force - b.force).norm() <= 1e-9 * fscale);
+    }
+    bond_install<D> open = mean;
+    open.kind = bond_kind::gapped;
+    CHECK(traits::bonds(traits::bond(p, k, open)).installed == 0);
+    open.kind = static_cast<bond_kind>(7);  // not a kind: rejected by name
+    CHECK_THROWS_AS(traits::bond(p, k, open), parameter_error);
+  }
 }

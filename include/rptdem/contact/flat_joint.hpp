@@ -557,6 +557,8 @@ struct flat_joint_model {
 
 /// The host contract of the flat joint: bonded elements break by mode, and an installed
 /// contact lives beyond the neighbour list until the law declares it deletable (theory §3.10).
+/// Its friction is mu (unbonded elements), and each element's mu_c in a state; a bond is
+/// an interface installed by initial(p, k, install) with the host's type, strengths and force.
 template <int Dim, int Nr, int Nalpha, class Kinetics>
 struct host_traits<flat_joint_model<Dim, Nr, Nalpha, Kinetics>>
     : flat_joint_state_traits<Dim, Nr, Nalpha> {
@@ -582,6 +584,34 @@ struct host_traits<flat_joint_model<Dim, Nr, Nalpha, Kinetics>>
   }
   static constexpr bool skips_when_open = false;
   static double open_gap(const typename law::params&) { return 0.0; }
+  static double friction(const typename law::params& p) { return p.mu; }
+  static typename law::params with_friction(typename law::params p, double mu) {
+    p.mu = mu;
+    return p;
+  }
+  static typename law::state with_friction(typename law::state s, double mu) {
+    for (auto& e : s.elem) e.mu_c = mu;
+    return s;
+  }
+  static bond_install<Dim> bond_defaults(const typename law::params& p) {
+    return {bond_kind::bonded, p.sigma_c, p.coh, vec<Dim>::Zero()};
+  }
+  static typename law::state bond(const typename law::params& p,
+                                  const typename law::kinematics& k, const bond_install<Dim>& b) {
+    auto in = default_install<Dim>(p, interface_of(b.kind));
+    in.sigma_c = b.tensile_strength;
+    in.coh = b.cohesion;
+    in.init_force = b.force;
+    return law::initial(p, k, in);
+  }
+  /// The interface type of a bond kind: the same numbers, so a bad kind stays a bad type
+  /// that flat_joint_install::validate() rejects by name.
+  static fj_interface interface_of(bond_kind kind) {
+    static_assert(int(bond_kind::bonded) == int(fj_interface::bonded) &&
+                  int(bond_kind::slit) == int(fj_interface::slit) &&
+                  int(bond_kind::gapped) == int(fj_interface::gapped));
+    return static_cast<fj_interface>(kind);
+  }
 };
 
 }  // namespace rptdem

@@ -257,7 +257,8 @@ struct linear_state_traits {
 };
 
 /// The host contract of the LM: no bonds, no life beyond the neighbour list, and an open
-/// contact (gap above g_r) with no history may be skipped.
+/// contact (gap above g_r) with no history may be skipped. Its friction is mu, and mu_c in
+/// a state.
 template <int Dim, class Kinetics>
 struct host_traits<linear_model<Dim, Kinetics>> : linear_state_traits<Dim> {
   using law = linear_model<Dim, Kinetics>;
@@ -272,6 +273,15 @@ struct host_traits<linear_model<Dim, Kinetics>> : linear_state_traits<Dim> {
   static bond_counts bonds(const typename law::state&) { return {}; }
   static constexpr bool skips_when_open = true;
   static double open_gap(const typename law::params& p) { return p.gr; }
+  static double friction(const typename law::params& p) { return p.mu; }
+  static typename law::params with_friction(typename law::params p, double mu) {
+    p.mu = mu;
+    return p;
+  }
+  static typename law::state with_friction(typename law::state s, double mu) {
+    s.mu_c = mu;
+    return s;
+  }
 };
 
 }  // namespace rptdem

@@ -11,6 +11,12 @@
 //                     zero force and an unchanged state: the host may skip it
 //   doubles, pack, unpack, swap   raw storage of the state (N doubles per neighbour) and the
 //                     state of the same contact with pieces 1 and 2 exchanged
+//   friction(p), with_friction(p, mu), with_friction(s, mu)   the law's Coulomb coefficient,
+//                     and params or a state with another one (a host packing a sample
+//                     frictionless, theory §5.6 step 1, then restoring the grains' friction)
+// A law whose contacts a host can install as bonds (theory §3.9, §4) is a BondingLaw too:
+//   bond_defaults(p)  the bond initial(p, k) makes: bonded, the params' mean strengths
+//   bond(p, k, b)     the state of a bond installed now with the host's values b
 #pragma once
 
 #include "rptdem/core/concepts.hpp"
@@ -46,6 +52,25 @@ struct bond_counts {
   int installed = 0;  ///< bonded at installation [-]
 };
 
+/// How an installed bond starts (theory §3.9).
+enum class bond_kind : std::uint8_t {
+  bonded = 0,  ///< bonded, carrying what it is installed with
+  slit = 1,    ///< unbonded and touching: frictional, no tension
+  gapped = 2,  ///< unbonded and open by the law's initial gap
+};
+
+/// The values a host installs one bond with: its kind, its strengths (the law's means from
+/// bond_defaults, or the host's draws around them) and the force it already carries.
+template <int Dim>
+struct bond_install {
+  bond_kind kind = bond_kind::bonded;
+  double tensile_strength = 0.0;  ///< [Pa]
+  double cohesion = 0.0;          ///< [Pa]
+  /// Force on piece 2 carried from installation on, e.g. that of the contact the bond
+  /// replaces, so an assembly at rest stays at rest; zero: stress-free [N].
+  vec<Dim> force = vec<Dim>::Zero();
+};
+
 /// The host contract of a law; specialised next to each law.
 template <class Law>
 struct host_traits;
@@ -79,6 +104,18 @@ concept HostLaw =
       host_traits<L>::pack(s, out);
       { host_traits<L>::unpack(in) } -> std::same_as<typename L::state>;
       { host_traits<L>::swap(s) } -> std::same_as<typename L::state>;
+      { host_traits<L>::friction(p) } -> std::same_as<double>;
+      { host_traits<L>::with_friction(p, 0.0) } -> std::same_as<typename L::params>;
+      { host_traits<L>::with_friction(s, 0.0) } -> std::same_as<typename L::state>;
+    };
+
+/// A law whose contacts a host can install as bonds (theory §3.9, §4).
+template <class L>
+concept BondingLaw =
+    HostLaw<L> && requires(const typename L::params& p, const contact_kinematics<L::dim>& k,
+                           const bond_install<L::dim>& b) {
+      { host_traits<L>::bond_defaults(p) } -> std::same_as<bond_install<L::dim>>;
+      { host_traits<L>::bond(p, k, b) } -> std::same_as<typename L::state>;
     };
 
 /// Raw storage generated from one field list: a state lists its fields once, as
