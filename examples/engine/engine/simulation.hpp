@@ -351,8 +351,12 @@ class simulation {
     return pair_kin(k.i, k.j, k.image);
   }
   kin_t pair_kin(std::uint32_t i, std::uint32_t j, std::uint8_t image) const {
+    return pair_kin_at(i, j, vec_t(P.x[j] + shift_of(image)));
+  }
+  /// The one definition of grain-grain kinematics: grain j seen at xj (its periodic image).
+  kin_t pair_kin_at(std::uint32_t i, std::uint32_t j, const vec_t& xj) const {
     ball<Dim> b1{P.x[i], P.v[i], P.w[i], P.r[i], P.mass[i]};
-    ball<Dim> b2{vec_t(P.x[j] + shift_of(image)), P.v[j], P.w[j], P.r[j], P.mass[j]};
+    ball<Dim> b2{xj, P.v[j], P.w[j], P.r[j], P.mass[j]};
     kin_t kin = ball_ball<Dim>(b1, b2, dt, t_mech);
     kin.kappa = kappa_;
     return kin;
@@ -705,10 +709,7 @@ class simulation {
             continue;
           }
         }
-        ball<Dim> b1{P.x[k.i], P.v[k.i], P.w[k.i], P.r[k.i], P.mass[k.i]};
-        ball<Dim> b2{xj, P.v[k.j], P.w[k.j], P.r[k.j], P.mass[k.j]};
-        kin_t kin = ball_ball<Dim>(b1, b2, dt, t_mech);
-        kin.kappa = kappa_;
+        const kin_t kin = pair_kin_at(k.i, k.j, xj);
         model::dispatch(k.h.model, [&](auto I) {
           constexpr std::size_t L = decltype(I)::value;
           using law = typename model::template law<L>;
