@@ -123,7 +123,7 @@ void time_steps(benchmark::State& state, Sim& s) {
   for (auto _ : state) {
     for (int k = 0; k < steps; ++k) s.step();
   }
-  const double contacts = static_cast<double>(s.active_contacts);
+  const double contacts = static_cast<double>(s.active_contacts());
   const double particles = static_cast<double>(s.P.size());
   using C = benchmark::Counter;
   state.counters["contacts"] = contacts;

@@ -104,7 +104,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     engine::load(s, r);
     engine::load(pr, r);
     r.expect_end();
-    prog.message("restarted from " + opt.restart.string() + " at step " + std::to_string(s.step_count));
+    prog.message("restarted from " + opt.restart.string() + " at step " + std::to_string(s.step_count()));
   } else {
     auto g = engine::genesis_from<Dim>(cfg, size);
     prog.update({.stage = "genesis", .step = 0});
@@ -129,7 +129,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   rec.add("lateral_strain", [&b](const Sim& x) { return b.strain(x, 0); });
   rec.add("lateral_stress_Pa", [&b](const Sim& x) { return b.axis_stress(x, 0); });
   if (opt.restart.empty()) rec.open(out);
-  else rec.open(out, rows_at_checkpoint, s.t_rpt);
+  else rec.open(out, rows_at_checkpoint, s.t_rpt());
   if (opt.restart.empty()) {
     rec.row(s);
     rec.snapshot(s);
@@ -150,10 +150,10 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   std::vector<double> marks;
   while (!pr.done()) {
     const bool ended = pr.advance(s);
-    const std::uint64_t n = s.step_count;
+    const std::uint64_t n = s.step_count();
     if (ended || n % rec_every == 0) rec.row(s);
     if (ended || (vtk_every && n % vtk_every == 0)) rec.snapshot(s);
-    if (ended) marks.push_back(s.t_rpt);
+    if (ended) marks.push_back(s.t_rpt());
     if (ended || (ck_every && n % ck_every == 0)) checkpoint();
     if (!pr.done())
       prog.update({.stage = pr.stages[pr.index].name, .fraction = pr.fraction(s),
@@ -163,7 +163,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   }
   prog.finish({.stage = "done", .fraction = 1.0, .strain = b.strain(s, 1),
                .broken_bonds = static_cast<std::int64_t>(s.broken_bonds()),
-               .step = static_cast<std::int64_t>(s.step_count)});
+               .step = static_cast<std::int64_t>(s.step_count())});
   rec.plot("axial_strain_vs_time.png", "t_dem_s", "t_DEM [s]", {{"axial_strain", "axial strain"}},
            "strain [%]", marks, 100.0);
   rec.plot("axial_stress_vs_time.png", "t_dem_s", "t_DEM [s]",
@@ -175,14 +175,14 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   nlohmann::json j;
   j["dim"] = Dim;
   j["grains"] = s.P.size();
-  j["steps"] = s.step_count;
-  j["t_mech_s"] = s.t_mech;
-  j["t_dem_s"] = s.t_rpt;
+  j["steps"] = s.step_count();
+  j["t_mech_s"] = s.t_mech();
+  j["t_dem_s"] = s.t_rpt();
   j["t_lab_h"] = s.t_lab() / 3600.0;
   j["axial_strain"] = b.strain(s, 1);
   j["axial_stress_Pa"] = b.stress(s, 3);
-  j["cracks_tension"] = s.cracks_tension;
-  j["cracks_shear"] = s.cracks_shear;
+  j["cracks_tension"] = s.cracks_tension();
+  j["cracks_shear"] = s.cracks_shear();
   j["contacts_per_law"] = s.contacts_per_law();
   if (opt.restart.empty()) {
     j["genesis"] = {{"porosity", gr.porosity}, {"steps", gr.steps}, {"static", gr.static_reached}};

@@ -42,14 +42,13 @@ inline void genesis(sim_t& s, const rptdem::io::config& cfg, const kappa_setting
   s.compute_forces();
   c.box.size0 = c.box.size(s);  // strains of the tests are measured from the installed sample
   // The clocks of the tests start here: genesis is sample preparation, not lab time.
-  s.t_mech = 0.0;
-  s.t_rpt = 0.0;
+  s.reset_times();
   s.set_kappa(kappa.hold_max);
   c.genesis_wall_s = c.wall.elapsed();
   prog.message("genesis: " + std::to_string(c.genesis.grains) + " grains, porosity " +
                io::format_double(c.genesis.porosity) + ", " +
                std::to_string(c.install.candidates) + " contacts installed (" +
-               std::to_string(c.install.lm) + " LM), dt " + io::format_double(s.dt) + " s");
+               std::to_string(c.install.lm) + " LM), dt " + io::format_double(s.dt()) + " s");
 }
 
 /// sigma_peak and the peak strain: the short-term test (short.run), else the overrides.

@@ -157,7 +157,7 @@ inline short_term_result short_term(sim_t s, box_t b, std::uint64_t bonds, doubl
     const auto broken = static_cast<double>(x.broken_bonds());
     if (v_now != v_slow && broken >= std::max(1.0, slow_after)) {
       v_now = v_slow;
-      x.groups.at(top_group).axis.at(1).velocity = -v_now;
+      x.group(top_group).axis.at(1).velocity = -v_now;
     }
   };
   st.check_every = 20;
@@ -176,7 +176,7 @@ inline short_term_result short_term(sim_t s, box_t b, std::uint64_t bonds, doubl
   const auto every = steps_key(cfg, "short.record_every");
   while (!pr.done()) {
     const bool ended = pr.advance(s);
-    if (ended || s.step_count % every == 0) {
+    if (ended || s.step_count() % every == 0) {
       region_eps = engine::region_strain(s, x0, centre, region_r);
       rec.row(s);
       w.eps.push_back(b.strain(s, 1));
@@ -195,7 +195,7 @@ inline short_term_result short_term(sim_t s, box_t b, std::uint64_t bonds, doubl
   r.v_at_peak = v_at_peak;
   r.t_lab_s = s.t_lab();
   fit_moduli(r, w, cfg.get<double>("short.fit_lo"), cfg.get<double>("short.fit_hi"), v_fast, v_slow);
-  r.steps = s.step_count;
+  r.steps = s.step_count();
   plot_stress_strain(out, peak, eps_at_peak);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   return r;

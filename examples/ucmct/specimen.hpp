@@ -52,7 +52,7 @@ inline rptdem::io::progress_status progress_of(const sim_t& s, const box_t& b, s
                                                double fraction) {
   return {.stage = std::move(stage), .fraction = fraction, .strain = b.strain(s, 1),
           .broken_bonds = static_cast<std::int64_t>(s.broken_bonds()),
-          .step = static_cast<std::int64_t>(s.step_count)};
+          .step = static_cast<std::int64_t>(s.step_count())};
 }
 
 }  // namespace ucmct

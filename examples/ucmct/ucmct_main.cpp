@@ -52,12 +52,12 @@ int creep(sim_t& s, engine::protocol<sim_t>& pr, engine::recorder<sim_t>& rec, c
     const bool loading = pr.index % 2 == 0;
     if (!pr.started && loading) {
       const double t0 = s.t_lab() / 3600.0;
-      c.stages.push_back({t0, t0, 0.0, s.step_count, s.broken_bonds()});
+      c.stages.push_back({t0, t0, 0.0, s.step_count(), s.broken_bonds()});
       c.marks.push_back(t0);
     }
     const bool ended = pr.advance(s);
     if (ended && loading) c.stages.back().t_ramp = s.t_lab() / 3600.0;
-    if (ended || s.step_count % k.record_every == 0) {
+    if (ended || s.step_count() % k.record_every == 0) {
       rec.row(s);
       c.rows.push_back({s.t_lab() / 3600.0, c.box.strain(s, 1), c.box.stress(s, face_top),
                         s.unbalanced_ratio()});
@@ -69,11 +69,11 @@ int creep(sim_t& s, engine::protocol<sim_t>& pr, engine::recorder<sim_t>& rec, c
       c.stages.back().t_end = s.t_lab() / 3600.0;
       rec.snapshot(s);  // stage end (or failure)
     }
-    if (ended || (k.checkpoint_every && s.step_count % k.checkpoint_every == 0)) {
+    if (ended || (k.checkpoint_every && s.step_count() % k.checkpoint_every == 0)) {
       save_checkpoint(out.checkpoint, cfg, rec.rows(), c, s, pr);
       if (k.checkpoint_stop_after && ++written == k.checkpoint_stop_after) {
         prog.message("stopped after checkpoint " + std::to_string(written) + " at step " +
-                     std::to_string(s.step_count) + " (checkpoint.stop_after)");
+                     std::to_string(s.step_count()) + " (checkpoint.stop_after)");
         return exit_stopped;
       }
     }
@@ -96,7 +96,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     rows_at_checkpoint = load_checkpoint(opt.restart, cfg, c, s, pr);
     io::write_text_file(out.config_toml, cfg.to_toml());
     prog.message("restarted from " + opt.restart.string() + " at step " +
-                 std::to_string(s.step_count) + ", t_lab " +
+                 std::to_string(s.step_count()) + ", t_lab " +
                  io::format_double(s.t_lab() / 3600.0) + " h");
   } else {
     io::write_text_file(out.config_toml, cfg.to_toml());
@@ -111,13 +111,13 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     rec.row(s);
     rec.snapshot(s);
   } else {
-    rec.open(out, rows_at_checkpoint, s.t_rpt);  // drops the rows written after the checkpoint
+    rec.open(out, rows_at_checkpoint, s.t_rpt());  // drops the rows written after the checkpoint
   }
   add_creep_stages(pr, k, c);
   c.creep_wall.start();
   if (const int rc = creep(s, pr, rec, c, cfg, k.creep, out, prog); rc != 0) return rc;
 
-  auto stages = write_stage_tables(out.root, c, k.creep, s.step_count, s.broken_bonds());
+  auto stages = write_stage_tables(out.root, c, k.creep, s.step_count(), s.broken_bonds());
   write_creep_plots(rec, out, c.marks);
   write_ucmct_summary(out, cfg, k, c, s, std::move(stages), omp_get_max_threads());
   return 0;

@@ -75,15 +75,15 @@ inline void write_ucmct_summary(const rptdem::io::output_layout& out, const rptd
                    {"kappa_short_term", k.kappa.short_term},
                    {"lab_map_t_lab_over_t_rpt", s.settings.lab_map},
                    {"t_rpt_per_stage_s", k.creep.stage_s / s.settings.lab_map},
-                   {"dt_s", s.dt}};
+                   {"dt_s", s.dt()}};
   j["stages"] = std::move(stages);
   j["failed"] = c.failed;
   j["failure_reason"] = c.fail_reason;
   j["failure_t_lab_h"] = c.failed ? nlohmann::json(c.fail_t_lab_h) : nlohmann::json(nullptr);
   j["failure_stage"] = c.failed ? nlohmann::json(c.stages.size() - 1) : nlohmann::json(nullptr);
-  j["steps"] = s.step_count;
-  j["cracks_tension"] = s.cracks_tension;
-  j["cracks_shear"] = s.cracks_shear;
+  j["steps"] = s.step_count();
+  j["cracks_tension"] = s.cracks_tension();
+  j["cracks_shear"] = s.cracks_shear();
   j["creep_wall_time_s"] = c.creep_wall.elapsed();
   // After a restart: the wall time up to the checkpoint plus this run's.
   rptdem::io::write_run_summary(out.summary_json, j, c.wall.elapsed(), threads, cfg);

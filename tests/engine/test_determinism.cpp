@@ -23,11 +23,11 @@ using test::loading;
 namespace {
 // Everything a history would record, per step, as raw doubles.
 void record(const hyb2& s, const engine::box<2>& b, std::vector<double>& h) {
-  h.push_back(s.t_mech);
+  h.push_back(s.t_mech());
   h.push_back(b.stress(s, 3));
   h.push_back(b.stress(s, 0));
   h.push_back(s.kinetic_energy());
-  h.push_back(s.energy.creep);
+  h.push_back(s.energy().creep);
   h.push_back(static_cast<double>(s.broken_bonds()));
 }
 void final_state(const hyb2& s, std::vector<double>& h) {
@@ -58,7 +58,7 @@ TEST_CASE("1 and 2 threads give bit-identical histories") {
       record(s, b, h);
     }
     final_state(s, h);
-    if (threads == 2) MESSAGE("cracks " << s.cracks_tension << " tension, " << s.cracks_shear << " shear");
+    if (threads == 2) MESSAGE("cracks " << s.cracks_tension() << " tension, " << s.cracks_shear() << " shear");
   }
   engine::omp_min_items = saved;
   omp_set_num_threads(1);

@@ -42,9 +42,9 @@ TEST_CASE("two discs colliding without damping conserve energy to 1e-6 relative"
   bool touched = false;
   for (int k = 0; k < 20000; ++k) {
     s.step();
-    const double e = s.kinetic_energy() + s.energy.strain;
+    const double e = s.kinetic_energy() + s.energy().strain;
     worst = std::max(worst, std::fabs(e - e0) / e0);
-    if (s.energy.strain > 0.0) touched = true;
+    if (s.energy().strain > 0.0) touched = true;
   }
   CHECK(touched);
   CHECK(worst < 1e-6);
@@ -52,7 +52,7 @@ TEST_CASE("two discs colliding without damping conserve energy to 1e-6 relative"
   CHECK(s.P.v[0].x() == doctest::Approx(-1.0).epsilon(1e-6));
   CHECK(s.P.v[1].x() == doctest::Approx(1.0).epsilon(1e-6));
   CHECK(std::fabs(s.P.v[0].y()) < 1e-12);
-  CHECK(s.energy.strain == 0.0);
+  CHECK(s.energy().strain == 0.0);
 }
 
 TEST_CASE("two spheres colliding obliquely without damping conserve energy (3D)") {
@@ -74,11 +74,11 @@ TEST_CASE("two spheres colliding obliquely without damping conserve energy (3D)"
   bool touched = false;
   for (int k = 0; k < 30000; ++k) {
     s.step();
-    worst = std::max(worst, std::fabs(s.kinetic_energy() + s.energy.strain - e0) / e0);
-    if (s.energy.strain > 0.0) touched = true;
+    worst = std::max(worst, std::fabs(s.kinetic_energy() + s.energy().strain - e0) / e0);
+    if (s.energy().strain > 0.0) touched = true;
   }
   CHECK(touched);
-  CHECK(s.energy.strain == 0.0);  // separated again
+  CHECK(s.energy().strain == 0.0);  // separated again
   CHECK(worst < 1e-6);
   // Momentum is conserved exactly up to round-off (forces are equal and opposite).
   const vec<3> p = s.P.mass[0] * s.P.v[0] + s.P.mass[1] * s.P.v[1];
@@ -98,7 +98,7 @@ TEST_CASE("critical time step of a disc pair follows sqrt(m / (kn + ks)) times t
   const double ks = kn / 2.0;
   const double tran = std::sqrt(m / (kn + ks));
   const double rot = std::sqrt(inertia / (ks * r * r));  // branch ~ r
-  CHECK(s.dt == doctest::Approx(0.8 * std::min(tran, rot)).epsilon(1e-6));
+  CHECK(s.dt() == doctest::Approx(0.8 * std::min(tran, rot)).epsilon(1e-6));
 }
 
 TEST_CASE("local damping removes the fraction 0.7 of the unbalanced force per DOF") {

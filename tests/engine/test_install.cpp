@@ -54,14 +54,14 @@ TEST_CASE("installation assigns the exact LM fraction and keeps an installed sam
   CHECK(std::fabs(static_cast<double>(ir.bonded) - 0.9 * nfj) < 5.0 * std::sqrt(nfj * 0.09));
 
   // At rest: zero the velocities, keep the walls fixed, run 10,000 steps.
-  for (auto& g : s.groups)
+  for (auto& g : s.groups())
     for (auto& a : g.axis) a.mode = engine::drive::fixed;
   for (std::size_t i = 0; i < s.P.size(); ++i) {
     s.P.v[i].setZero();
     s.P.w[i] = 0.0;
   }
   s.compute_forces();
-  const double strain0 = s.energy.strain;
+  const double strain0 = s.energy().strain;
   REQUIRE(strain0 > 0.0);
   double ke_max = 0.0;
   for (int k = 0; k < 10000; ++k) {

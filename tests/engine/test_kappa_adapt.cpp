@@ -106,7 +106,7 @@ held_sample compressed() {
 }
 
 // At least 3,000 steps at kappa_max (lab_map = 1: lab time = RPT time).
-double lab_duration(const held_sample& h) { return 3000.0 * 1e6 * h.s.dt; }
+double lab_duration(const held_sample& h) { return 3000.0 * 1e6 * h.s.dt(); }
 
 engine::protocol<hyb2> hold(const held_sample& h, double lab_s) {
   engine::protocol<hyb2> pr;
@@ -154,7 +154,7 @@ TEST_CASE("an adaptive hold follows its rule, and t_RPT advances by exactly kapp
   const double lab_s = lab_duration(h);
   auto pr = hold(h, lab_s);
   const auto& a = pr.stages[0].adapt;
-  double sum = 0.0, worst = 0.0, t0 = h.s.t_rpt, kappa_prev = a.kappa_max, last_kappa = 0.0,
+  double sum = 0.0, worst = 0.0, t0 = h.s.t_rpt(), kappa_prev = a.kappa_max, last_kappa = 0.0,
          last_h = 0.0;
   std::uint64_t n = 0, k = 0, changes = 0, rule_breaks = 0;
   bool went_down = false, went_up = false;
@@ -164,13 +164,13 @@ TEST_CASE("an adaptive hold follows its rule, and t_RPT advances by exactly kapp
       sum += h.s.unbalanced_ratio() / 1e-3;
       ++n;
     }
-    const double before = h.s.t_rpt, before_mech = h.s.t_mech;
+    const double before = h.s.t_rpt(), before_mech = h.s.t_mech();
     pr.advance(h.s);
     ++k;
     const double kappa_step = kappa_prev;  // the kappa in force during this step
     last_kappa = kappa_step;
-    last_h = h.s.t_mech - before_mech;
-    worst = std::max(worst, std::fabs((h.s.t_rpt - before) / last_h - kappa_step) / kappa_step);
+    last_h = h.s.t_mech() - before_mech;
+    worst = std::max(worst, std::fabs((h.s.t_rpt() - before) / last_h - kappa_step) / kappa_step);
     if (k % a.every == 0) {
       const double mean = sum / static_cast<double>(n);
       const double expect = a.next(kappa_prev, mean);
@@ -191,8 +191,8 @@ TEST_CASE("an adaptive hold follows its rule, and t_RPT advances by exactly kapp
   CHECK(changes == pr.adapt_changes);
   CHECK(worst < 1e-9);
   // The stage ends at the first step past its lab duration.
-  CHECK(h.s.t_rpt - t0 >= lab_s);
-  CHECK(h.s.t_rpt - t0 - last_kappa * last_h < lab_s);
+  CHECK(h.s.t_rpt() - t0 >= lab_s);
+  CHECK(h.s.t_rpt() - t0 - last_kappa * last_h < lab_s);
   MESSAGE("kappa raised again after a fall: " << std::string(went_up ? "yes" : "no"));
 }
 
@@ -200,12 +200,12 @@ TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of t
   auto h = compressed();
   REQUIRE(h.target > 0.0);
   h.s.settings.lab_map = 1.0;
-  auto pr = hold(h, 4e7 * h.s.dt);
+  auto pr = hold(h, 4e7 * h.s.dt());
   auto& a = pr.stages[0].adapt;
   a.kappa_min = 1e3;
   a.lag_fraction = 0.5;
-  a.relax_time = 2000.0 * h.s.dt;  // the cap passes kappa_min after 4e6 dt of RPT time
-  const double t0 = h.s.t_rpt;
+  a.relax_time = 2000.0 * h.s.dt();  // the cap passes kappa_min after 4e6 dt of RPT time
+  const double t0 = h.s.t_rpt();
   double sum = 0.0, worst = 0.0, growth_error = 0.0;
   std::uint64_t n = 0, k = 0, rule_breaks = 0, capped = 0, capped_pairs = 0;
   bool prev_capped = false;
@@ -214,10 +214,10 @@ TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of t
       sum += h.s.unbalanced_ratio() / 1e-3;
       ++n;
     }
-    const double before = h.s.kappa(), dt = h.s.dt;
+    const double before = h.s.kappa(), dt = h.s.dt();
     pr.advance(h.s);
     ++k;
-    const double since = h.s.t_rpt - t0, kappa = h.s.kappa();
+    const double since = h.s.t_rpt() - t0, kappa = h.s.kappa();
     if (k % a.every == 0) {
       const double mean = sum / static_cast<double>(n);
       if (kappa != a.next(before, mean, since)) ++rule_breaks;
@@ -273,10 +273,10 @@ TEST_CASE("a run restarted in the middle of an adaptation window matches the uni
         engine::load(pr, r);
         r.expect_end();
       }
-      h.push_back(x.s.t_rpt);
+      h.push_back(x.s.t_rpt());
       h.push_back(x.s.kappa());
       h.push_back(x.b.stress(x.s, 3));
-      h.push_back(x.s.energy.creep);
+      h.push_back(x.s.energy().creep);
       h.push_back(pr.kappa_now);  // and the controller's window, so a lost sum shows at once
       h.push_back(pr.adapt_sum);
       h.push_back(static_cast<double>(pr.adapt_n));
@@ -317,8 +317,8 @@ TEST_CASE("checkpoint: version 2 (kappa after the record) loads; version 1 is re
     r.expect_end();
   }
   CHECK(t.kappa() == 3.5e4);
-  CHECK(t.t_rpt == s.t_rpt);
-  CHECK(t.step_count == s.step_count);
+  CHECK(t.t_rpt() == s.t_rpt());
+  CHECK(t.step_count() == s.step_count());
   {
     io::checkpoint_writer w(engine::checkpoint_kind<hyb2>(), 1);
     v2_saver<io::checkpoint_writer> a{{w}};

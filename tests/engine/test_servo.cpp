@@ -75,7 +75,7 @@ TEST_CASE("genesis by radius expansion fills the box and equilibrates at sigma0"
   CHECK(m.coordination < 4.5);
   MESSAGE("region: p = " << 0.5 * m.stress.trace() << " Pa, n = " << m.porosity << ", z = " << m.coordination);
   // Friction is restored after genesis, in the params and in every contact's state.
-  for (const auto& st : s.pools.get<0>()) CHECK(st.mu_c == 0.5);
+  for (const auto& st : s.states<0>()) CHECK(st.mu_c == 0.5);
 }
 
 TEST_CASE("a confined packing under servo holds its target stress within 0.5%") {

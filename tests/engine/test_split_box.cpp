@@ -41,17 +41,17 @@ struct split_box {
 split_box make_split(sim2& s, const engine::box<2>& b) {
   split_box sb;
   sb.length = b.size(s)[0];
-  const double y_plane = 0.5 * (s.walls[b.wall[2]].origin.y() + s.walls[b.wall[3]].origin.y());
+  const double y_plane = 0.5 * (s.walls()[b.wall[2]].origin.y() + s.walls()[b.wall[3]].origin.y());
   sb.y_plane = y_plane;
   const double inf = engine::unbounded;
-  for (auto& g : s.groups)
+  for (auto& g : s.groups())
     for (auto& a : g.axis) a.mode = engine::drive::fixed;  // the genesis servos end here
   sb.lower = b.group[2];
   sb.platen = b.group[3];
   sb.upper = s.add_group("upper half");
   sb.platen_wall = b.wall[3];
   for (int f : {0, 1}) {
-    auto& w = s.walls[b.wall[f]];
+    auto& w = s.walls()[b.wall[f]];
     w.group = sb.lower;
     bound_in_y(w, -inf, y_plane);
     sb.lower_walls.push_back(b.wall[f]);
@@ -59,7 +59,7 @@ split_box make_split(sim2& s, const engine::box<2>& b) {
     bound_in_y(u, y_plane, inf);
     sb.upper_walls.push_back(s.add_wall(u));
   }
-  s.walls[b.wall[2]].group = sb.lower;
+  s.walls()[b.wall[2]].group = sb.lower;
   sb.lower_walls.push_back(b.wall[2]);
   s.invalidate();
   return sb;
@@ -101,9 +101,9 @@ TEST_CASE("split box: normal and shear servos hold sigma_n and tau, the upper ha
   const double tau = 0.25 * sigma_n;
 
   std::vector<vec<2>> origin0;
-  for (const auto& w : s.walls) origin0.push_back(w.origin);
-  const vec<2> upper_disp0 = s.groups[sb.upper].displacement;
-  const vec<2> lower_disp0 = s.groups[sb.lower].displacement;  // genesis moved this face
+  for (const auto& w : s.walls()) origin0.push_back(w.origin);
+  const vec<2> upper_disp0 = s.groups()[sb.upper].displacement;
+  const vec<2> lower_disp0 = s.groups()[sb.lower].displacement;  // genesis moved this face
   const std::vector<vec<2>> x0 = s.P.x;  // no grains are removed: indices stay valid
 
   auto normal_servo = [&](double ramp) {
@@ -127,8 +127,8 @@ TEST_CASE("split box: normal and shear servos hold sigma_n and tau, the upper ha
     return a;
   };
   // Stress the sample opposes: platen pushed up (-F_y), upper half pushed back (-F_x).
-  auto sigma_meas = [&](const sim2& sim) { return sim.groups[sb.platen].force.y() / (L * thickness_2d); };
-  auto tau_meas = [&](const sim2& sim) { return -sim.groups[sb.upper].force.x() / (L * thickness_2d); };
+  auto sigma_meas = [&](const sim2& sim) { return sim.groups()[sb.platen].force.y() / (L * thickness_2d); };
+  auto tau_meas = [&](const sim2& sim) { return -sim.groups()[sb.upper].force.x() / (L * thickness_2d); };
 
   engine::protocol<sim2> pr;
   engine::stage<sim2> ramp;
@@ -144,33 +144,33 @@ TEST_CASE("split box: normal and shear servos hold sigma_n and tau, the upper ha
 
   pr.run_stage(s);
   REQUIRE(!pr.done());
-  const double dh_start = s.groups[sb.upper].displacement.x() - upper_disp0.x();
+  const double dh_start = s.groups()[sb.upper].displacement.x() - upper_disp0.x();
   double worst_n = 0.0, worst_t = 0.0, dh_min = 1e300;
   while (!pr.done()) {
     pr.advance(s);
     worst_n = std::max(worst_n, std::fabs(sigma_meas(s) / sigma_n - 1.0));
     worst_t = std::max(worst_t, std::fabs(tau_meas(s) / tau - 1.0));
-    dh_min = std::min(dh_min, s.groups[sb.upper].displacement.x() - upper_disp0.x());
+    dh_min = std::min(dh_min, s.groups()[sb.upper].displacement.x() - upper_disp0.x());
   }
-  const double dh_end = s.groups[sb.upper].displacement.x() - upper_disp0.x();
+  const double dh_end = s.groups()[sb.upper].displacement.x() - upper_disp0.x();
 
   // (a), (b): both servos hold their targets within 1 % over the whole hold.
   CHECK(worst_n < 1e-2);
   CHECK(worst_t < 1e-2);
   // (c) rigid upper half: its walls moved by the group's displacement, all the same;
   // the lower half did not move at all.
-  const vec<2> du = s.groups[sb.upper].displacement - upper_disp0;
+  const vec<2> du = s.groups()[sb.upper].displacement - upper_disp0;
   for (auto w : sb.upper_walls) {
-    const vec<2> d = s.walls[w].origin - origin0[w];
+    const vec<2> d = s.walls()[w].origin - origin0[w];
     CHECK(std::fabs(d.x() - du.x()) <= 1e-9 * std::fabs(du.x()) + 1e-18);
     CHECK(d.y() == 0.0);
   }
-  for (auto w : sb.lower_walls) CHECK((s.walls[w].origin - origin0[w]).norm() == 0.0);
-  CHECK((s.groups[sb.lower].displacement - lower_disp0).norm() == 0.0);
+  for (auto w : sb.lower_walls) CHECK((s.walls()[w].origin - origin0[w]).norm() == 0.0);
+  CHECK((s.groups()[sb.lower].displacement - lower_disp0).norm() == 0.0);
   // Quasi-static equilibrium of the whole sample (frictionless walls): the lower half carries
   // the same shear force back, the platen takes no shear, the bottom carries the normal load.
-  const vec<2> f_lo = s.groups[sb.lower].force, f_up = s.groups[sb.upper].force;
-  const vec<2> f_pl = s.groups[sb.platen].force;
+  const vec<2> f_lo = s.groups()[sb.lower].force, f_up = s.groups()[sb.upper].force;
+  const vec<2> f_pl = s.groups()[sb.platen].force;
   CHECK(f_lo.x() == doctest::Approx(-f_up.x()).epsilon(1e-2));
   CHECK(f_pl.x() == 0.0);
   CHECK(-f_lo.y() == doctest::Approx(f_pl.y()).epsilon(1e-2));
@@ -178,7 +178,7 @@ TEST_CASE("split box: normal and shear servos hold sigma_n and tau, the upper ha
   // The box really is split: side-wall contacts of each half lie on its side of the shear
   // plane, and the grains above the plane follow the upper half more than those below.
   std::size_t up_contacts = 0, wrong_side = 0;
-  for (const auto& k : s.wcontacts) {
+  for (const auto& k : s.wall_contacts()) {
     if (!k.active) continue;
     const bool up = std::find(sb.upper_walls.begin(), sb.upper_walls.end(), k.wall) != sb.upper_walls.end();
     const bool side_lo = k.wall == sb.lower_walls[0] || k.wall == sb.lower_walls[1];
@@ -200,7 +200,7 @@ TEST_CASE("split box: normal and shear servos hold sigma_n and tau, the upper ha
   CHECK(ux_up > ux_lo);
   MESSAGE("mean grain u_x above the plane " << ux_up << " m, below " << ux_lo << " m; F_up "
           << f_up.transpose() << " N, F_lo " << f_lo.transpose() << " N, F_platen "
-          << f_pl.transpose() << " N; dt " << s.dt << " s, t_rpt " << s.t_rpt << " s");
+          << f_pl.transpose() << " N; dt " << s.dt() << " s, t_rpt " << s.t_rpt() << " s");
   // (d) shear displacement along the applied shear: positive after loading, never negative
   // during the hold, and creep under constant stress does not reverse it.
   CHECK(dh_start > 0.0);
@@ -208,5 +208,5 @@ TEST_CASE("split box: normal and shear servos hold sigma_n and tau, the upper ha
   CHECK(dh_end >= dh_start);
   MESSAGE("sigma_n dev " << worst_n << ", tau dev " << worst_t << ", delta_h start " << dh_start
                          << " m, end " << dh_end << " m, gamma = " << dh_end / L
-                         << ", platen dy " << (s.walls[sb.platen_wall].origin - origin0[sb.platen_wall]).y());
+                         << ", platen dy " << (s.walls()[sb.platen_wall].origin - origin0[sb.platen_wall]).y());
 }

@@ -28,7 +28,7 @@ struct box {
   vec<Dim> size(const Sim& s) const {
     vec<Dim> l;
     for (int a = 0; a < Dim; ++a)
-      l[a] = s.walls[wall[2 * a + 1]].origin[a] - s.walls[wall[2 * a]].origin[a];
+      l[a] = s.walls()[wall[2 * a + 1]].origin[a] - s.walls()[wall[2 * a]].origin[a];
     return l;
   }
   /// Centre of the box from the face positions [m].
@@ -36,7 +36,7 @@ struct box {
   vec<Dim> centre(const Sim& s) const {
     vec<Dim> c;
     for (int a = 0; a < Dim; ++a)
-      c[a] = 0.5 * (s.walls[wall[2 * a + 1]].origin[a] + s.walls[wall[2 * a]].origin[a]);
+      c[a] = 0.5 * (s.walls()[wall[2 * a + 1]].origin[a] + s.walls()[wall[2 * a]].origin[a]);
     return c;
   }
   /// Area of the faces normal to axis a (2D: length x 1 m) [m^2].
@@ -61,7 +61,7 @@ struct box {
   double stress(const Sim& s, int f) const {
     const int a = f / 2;
     const double sign = f % 2 == 0 ? 1.0 : -1.0;
-    return -sign * s.groups[group[f]].force[a] / area(s, a);
+    return -sign * s.groups()[group[f]].force[a] / area(s, a);
   }
   /// Mean compressive stress of the two faces normal to axis a [Pa].
   template <class Sim>
@@ -77,7 +77,7 @@ struct box {
   template <class Sim>
   void update_areas(Sim& s) const {
     for (int f = 0; f < 2 * Dim; ++f)
-      s.groups[group[f]].axis[static_cast<std::size_t>(f / 2)].area = area(s, f / 2);
+      s.groups()[group[f]].axis[static_cast<std::size_t>(f / 2)].area = area(s, f / 2);
   }
   /// Stage axis settings putting every face under a servo at `target` [Pa].
   std::vector<axis_setting> servo_all(double target, double ramp = 0.0) const {
@@ -107,7 +107,7 @@ box<Sim::dim> make_box(Sim& s, const vec<Sim::dim>& lo, const vec<Sim::dim>& hi)
     vec<Dim> n = vec<Dim>::Zero();
     n[a] = f % 2 == 0 ? 1.0 : -1.0;
     b.group[f] = s.add_group(box<Dim>::face_name(f));
-    auto& ax = s.groups[b.group[f]].axis[static_cast<std::size_t>(a)];
+    auto& ax = s.groups()[b.group[f]].axis[static_cast<std::size_t>(a)];
     ax.sign = f % 2 == 0 ? 1.0 : -1.0;
     b.wall[f] = s.add_wall(make_wall<Dim>(o, n, box<Dim>::face_name(f), b.group[f]));
   }

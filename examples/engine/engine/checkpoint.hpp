@@ -47,11 +47,12 @@ void unflat(const std::vector<double>& f, std::vector<T>& v) {
       for (int k = 0; k < n; ++k) v[i][k] = f[i * n + static_cast<std::size_t>(k)];
   }
 }
-// The two directions of one field list (state_fields below): an archive adapter applies
-// `a(x)` to plain fields, `a.vecs(v)` to vectors of Eigen vectors (stored flat), `a.flag(b)`
-// to bools (one byte), `a.count(n, what)` to a size the configuration fixes (written;
-// read back and checked) and `a.kappa(s)` to the simulation's RPT time scale (written with
-// the clocks since version 3). One list, so the writer and the reader cannot get out of step.
+// The two directions of one field list (simulation::fields: its pieces' own lists in archive
+// order): an archive adapter applies `a(x)` to plain fields, `a.vecs(v)` to vectors of Eigen
+// vectors (stored flat), `a.flag(b)` to bools (one byte), `a.count(n, what)` to a size the
+// configuration fixes (written; read back and checked) and `a.kappa(c)` to the RPT time scale
+// of the run's clock (written with the clocks since version 3). One list, so the writer and
+// the reader cannot get out of step.
 template <class W>
 struct saver {
   W& w;
@@ -90,34 +91,7 @@ struct loader {
 // The simulation's dynamic state in archive order (S is Sim or const Sim).
 template <class S, class A>
 void state_fields(S& s, A& a) {
-  constexpr int dim = std::remove_const_t<S>::dim;
-  auto& P = s.P;
-  a.vecs(P.x); a.vecs(P.v); a.vecs(P.w); a.vecs(P.f); a.vecs(P.m);
-  a.vecs(P.acc); a.vecs(P.wacc); a.vecs(P.f_ext);
-  a(P.r); a(P.mass); a(P.inertia); a(P.id); a(P.flags); a(P.damage);
-  a.count(s.walls.size() * dim, "wall coordinate");  // the walls' origins, flat
-  for (auto& wl : s.walls)
-    for (int k = 0; k < dim; ++k) a(wl.origin[k]);
-  a.count(s.groups.size(), "wall group");
-  for (auto& g : s.groups) {
-    for (auto& x : g.axis) a(x);
-    for (int k = 0; k < dim; ++k) {
-      a(g.velocity[k]); a(g.displacement[k]); a(g.force[k]); a(g.stiffness[k]);
-    }
-    a(g.contacts);
-  }
-  a(s.step_count); a(s.t_mech); a(s.t_rpt); a(s.dt); a.kappa(s);
-  a(s.cracks_tension); a(s.cracks_shear); a(s.cracks); a(s.energy);
-  a(s.sum_contact_force); a(s.active_contacts); a(s.rebuilds);
-  a(s.contacts);
-  std::remove_const_t<S>::model::for_each_law(
-      [&](auto I) { a(s.pools.template get<decltype(I)::value>()); });
-  a(s.wcontacts); a(s.wstates);
-  a(s.next_id_); a(s.skin_); a(s.extra_cutoff_);
-  a.flag(s.contacts_built_); a.flag(s.need_rebuild_);
-  a.vecs(s.x_ref_); a.vecs(s.wall_ref_); a.vecs(s.cf_); a.vecs(s.cm1_);
-  a.vecs(s.cm2_); a(s.cev_); a(s.cbrk_); a.vecs(s.wf_); a.vecs(s.wm_);
-  a(s.csr_start_); a(s.csr_);
+  std::remove_const_t<S>::fields(s, a);
 }
 }  // namespace detail
 

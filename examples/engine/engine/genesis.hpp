@@ -101,8 +101,8 @@ genesis_report radius_expansion(Sim& s, const genesis_spec<Sim::dim>& g, box<Sim
     }
     s.add_particle(x, s0 * r_final[i]);
   }
-  const double mu_grains = std::get<0>(s.params).mu;
-  if (g.frictionless) std::get<0>(s.params).mu = 0.0;
+  const auto mu_grains = s.friction();
+  if (g.frictionless) s.set_friction({});
   s.prepare();
   genesis_report rep;
   rep.grains = n;
@@ -120,13 +120,14 @@ genesis_report radius_expansion(Sim& s, const genesis_spec<Sim::dim>& g, box<Sim
     grown_since += (sc - last_scale) * g.r_max;
     last_scale = sc;
     // set_radius asks for a rebuild; only rebuild when growth used a tenth of the skin.
-    if (grown_since < 0.1 * sim.skin()) sim.need_rebuild_ = false;
+    if (grown_since < 0.1 * sim.skin()) sim.keep_neighbours();
     else grown_since = 0.0;
   };
   pr.stages.push_back(grow);
 
   // Equilibrate at sigma0: first frictionless (the grains pack densely), then with the
-  // grains' friction restored (in the params and in every LM state made during genesis).
+  // grains' friction restored (in the params and in every contact state made during genesis,
+  // through the host contract's friction).
   auto settled = [&](Sim& sim) {
     if (sim.unbalanced_ratio() >= g.static_ratio) return false;
     for (int f = 0; f < 2 * Dim; ++f)
@@ -148,14 +149,11 @@ genesis_report radius_expansion(Sim& s, const genesis_spec<Sim::dim>& g, box<Sim
     pack.name = "genesis: frictionless packing at sigma0";
     pack.max_steps = g.settle_max / 4;
     pr.stages.push_back(pack);
-    settle.on_start = [&](Sim& sim) {
-      std::get<0>(sim.params).mu = mu_grains;
-      for (auto& st : sim.pools.template get<0>()) st.mu_c = mu_grains;
-    };
+    settle.on_start = [&](Sim& sim) { sim.set_friction(mu_grains); };
   }
   pr.stages.push_back(settle);
   while (!pr.done()) pr.advance(s);
-  rep.steps = s.step_count;
+  rep.steps = s.step_count();
   rep.porosity = box_porosity(s, b);
   rep.static_reached = settled(s);
   for (int f = 0; f < 2 * Dim; ++f)

@@ -75,15 +75,14 @@ install_report install_hybrid(Sim& s, const install_spec& spec) {
   using model = typename Sim::model;
   using fj_law = typename model::template law<FJ>;
   // The candidates (g_c <= g_i), for the assignment policy.
-  s.extra_cutoff_ = spec.gap;
-  s.rebuild();
-  s.extra_cutoff_ = 0.0;
+  s.rebuild_within(spec.gap);
   s.compute_forces();  // LM forces to hand over
   std::vector<particle_pair> cand;
   std::vector<std::size_t> where;
-  for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+  const auto contacts = s.contacts();
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
     if (s.pair_kinematics(c).gap <= spec.gap) {
-      cand.push_back({s.P.id[s.contacts[c].i], s.P.id[s.contacts[c].j]});
+      cand.push_back({s.P.id[contacts[c].i], s.P.id[contacts[c].j]});
       where.push_back(c);
     }
   }
@@ -96,10 +95,10 @@ install_report install_hybrid(Sim& s, const install_spec& spec) {
     for (std::size_t k = 0; k < cand.size(); ++k) law[k] = a.assign(cand[k].i, cand[k].j);
   }
   // Per contact index: the assigned law (the install() callback sees contact indices).
-  std::vector<model_id> by_contact(s.contacts.size(), default_model_id);
+  std::vector<model_id> by_contact(contacts.size(), default_model_id);
   for (std::size_t k = 0; k < cand.size(); ++k) by_contact[where[k]] = law[k] == default_model_id ? default_model_id : static_cast<model_id>(FJ);
-  std::vector<vec<Sim::dim>> force(s.contacts.size());
-  for (std::size_t c = 0; c < s.contacts.size(); ++c) force[c] = s.contact_force(c);
+  std::vector<vec<Sim::dim>> force(contacts.size());
+  for (std::size_t c = 0; c < contacts.size(); ++c) force[c] = s.contact_force(c);
 
   install_report rep;
   rep.candidates = cand.size();
@@ -110,7 +109,8 @@ install_report install_hybrid(Sim& s, const install_spec& spec) {
     constexpr std::size_t L = decltype(I)::value;
     using law_t = typename model::template law<L>;
     if constexpr (L == FJ) {
-      const std::uint64_t a = s.P.id[s.contacts[c].i], b = s.P.id[s.contacts[c].j];
+      const auto& k = s.contacts()[c];  // the list install() rebuilt
+      const std::uint64_t a = s.P.id[k.i], b = s.P.id[k.j];
       const double u = pair_uniform(a, b, mix64(spec.seed ^ 0x7479706573ull));  // "types"
       auto in = default_install<Sim::dim>(fp, u < spec.phi_bonded ? fj_interface::bonded
                                                 : (u < spec.phi_bonded + spec.phi_gapped
@@ -127,9 +127,9 @@ install_report install_hybrid(Sim& s, const install_spec& spec) {
     }
   };
   // install() rebuilds from the same positions with the same cutoff: the same contact list.
-  const std::size_t n_before = s.contacts.size();
+  const std::size_t n_before = contacts.size();
   s.install(spec.gap, assign, make);
-  if (s.contacts.size() != n_before) throw std::logic_error("engine: contact list changed during installation");
+  if (s.contacts().size() != n_before) throw std::logic_error("engine: contact list changed during installation");
   return rep;
 }
 

@@ -50,15 +50,16 @@ region_result<Sim::dim> measure_region(const Sim& s, const vec<Sim::dim>& centre
   const double vol = Dim == 2 ? pi * radius * radius * thickness_2d
                               : 4.0 / 3.0 * pi * radius * radius * radius;
   std::vector<std::uint32_t> z(s.P.size(), 0);
-  for (std::size_t c = 0; c < s.contacts.size(); ++c) {
-    if (!s.contacts[c].active) continue;
-    ++z[s.contacts[c].i];
-    ++z[s.contacts[c].j];
+  const auto contacts = s.contacts();
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    if (!contacts[c].active) continue;
+    ++z[contacts[c].i];
+    ++z[contacts[c].j];
     if ((s.contact_point(c) - centre).norm() > radius) continue;
     out.stress += s.contact_force(c) * s.branch(c).transpose();
   }
-  for (std::size_t c = 0; c < s.wcontacts.size(); ++c)
-    if (s.wcontacts[c].active) ++z[s.wcontacts[c].ball];
+  for (const auto& k : s.wall_contacts())
+    if (k.active) ++z[k.ball];
   // F_c on piece 2 points along L_c = x2 - x1 in compression: the sum is compression positive.
   out.stress /= vol;
   double solid = 0.0;
@@ -155,11 +156,10 @@ struct gauges {
 template <class Sim>
 void update_damage(Sim& s) {
   std::vector<int> now(s.P.size(), 0), init(s.P.size(), 0);
-  for (const auto& k : s.contacts) {
-    const auto b = Sim::model::dispatch(k.h.model, [&](auto I) {
-      constexpr std::size_t L = decltype(I)::value;
-      return Sim::model::template contract<L>::bonds(s.pools.template get<L>()[k.h.index]);
-    });
+  const auto contacts = s.contacts();
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const auto& k = contacts[c];
+    const bond_counts b = s.bonds(c);
     now[k.i] += b.now; now[k.j] += b.now;
     init[k.i] += b.installed; init[k.j] += b.installed;
   }

@@ -29,19 +29,19 @@ class recorder {
 
   /// Standard columns; add host columns (with units in the name) before open().
   recorder() {
-    add("step", [](const Sim& s) { return static_cast<double>(s.step_count); });
-    add("t_mech_s", [](const Sim& s) { return s.t_mech; });
-    add("t_dem_s", [](const Sim& s) { return s.t_rpt; });
+    add("step", [](const Sim& s) { return static_cast<double>(s.step_count()); });
+    add("t_mech_s", [](const Sim& s) { return s.t_mech(); });
+    add("t_dem_s", [](const Sim& s) { return s.t_rpt(); });
     add("t_lab_h", [](const Sim& s) { return s.t_lab() / 3600.0; });
-    add("dt_s", [](const Sim& s) { return s.dt; });
+    add("dt_s", [](const Sim& s) { return s.dt(); });
     add("kinetic_J", [](const Sim& s) { return s.kinetic_energy(); });
-    add("strain_energy_J", [](const Sim& s) { return s.energy.strain; });
-    add("slip_energy_J", [](const Sim& s) { return s.energy.slip; });
-    add("creep_energy_J", [](const Sim& s) { return s.energy.creep; });
+    add("strain_energy_J", [](const Sim& s) { return s.energy().strain; });
+    add("slip_energy_J", [](const Sim& s) { return s.energy().slip; });
+    add("creep_energy_J", [](const Sim& s) { return s.energy().creep; });
     add("unbalanced_ratio", [](const Sim& s) { return s.unbalanced_ratio(); });
-    add("contacts_active", [](const Sim& s) { return static_cast<double>(s.active_contacts); });
-    add("cracks_tension", [](const Sim& s) { return static_cast<double>(s.cracks_tension); });
-    add("cracks_shear", [](const Sim& s) { return static_cast<double>(s.cracks_shear); });
+    add("contacts_active", [](const Sim& s) { return static_cast<double>(s.active_contacts()); });
+    add("cracks_tension", [](const Sim& s) { return static_cast<double>(s.cracks_tension()); });
+    add("cracks_shear", [](const Sim& s) { return static_cast<double>(s.cracks_shear()); });
   }
 
   void add(std::string name, column_fn f) {
@@ -83,7 +83,7 @@ class recorder {
     constexpr int D = Sim::dim;
     update_damage(s);
     char name[64];
-    std::snprintf(name, sizeof name, "%09llu", static_cast<unsigned long long>(s.step_count));
+    std::snprintf(name, sizeof name, "%09llu", static_cast<unsigned long long>(s.step_count()));
     const auto pts = io::flatten(s.P.x, D);
     io::polydata p(pts, D);
     p.add_point_scalar("radius", s.P.r);
@@ -94,13 +94,14 @@ class recorder {
     p.add_point_scalar("id", std::span<const std::int64_t>(ids));
     const auto pf = lay_->vtk_dir / (std::string("particles_") + name + ".vtp");
     io::write_vtp(pf, p, io::vtk_encoding::binary);
-    pvd_p_->add(s.t_rpt, pf);
+    pvd_p_->add(s.t_rpt(), pf);
 
     std::vector<std::int64_t> lines;
     std::vector<double> force, fn, bonded;
     std::vector<std::int64_t> law;
-    for (std::size_t c = 0; c < s.contacts.size(); ++c) {
-      const auto& k = s.contacts[c];
+    const auto contacts = s.contacts();
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      const auto& k = contacts[c];
       if (!k.active && !k.keep) continue;
       if (k.image != domain<D>::no_shift) continue;  // periodic wrap: no line across the box
       lines.push_back(k.i);
@@ -110,10 +111,7 @@ class recorder {
       const auto b = s.branch(c);
       fn.push_back(b.norm() > 0.0 ? f.dot(b) / b.norm() : 0.0);
       law.push_back(k.h.model);
-      const auto bb = Sim::model::dispatch(k.h.model, [&](auto I) {
-        constexpr std::size_t L = decltype(I)::value;
-        return Sim::model::template contract<L>::bonds(s.pools.template get<L>()[k.h.index]);
-      });
+      const bond_counts bb = s.bonds(c);
       bonded.push_back(bb.installed > 0 ? static_cast<double>(bb.now) / bb.installed : 0.0);
     }
     auto c = io::lines_polydata(pts, D, lines);
@@ -123,7 +121,7 @@ class recorder {
     c.add_cell_scalar("bonded_fraction", bonded);
     const auto cf = lay_->vtk_dir / (std::string("contacts_") + name + ".vtp");
     io::write_vtp(cf, c, io::vtk_encoding::binary);
-    pvd_c_->add(s.t_rpt, cf);
+    pvd_c_->add(s.t_rpt(), cf);
   }
 
   /// One PNG per (x, y-list) pair; never throws (io/plots.hpp).

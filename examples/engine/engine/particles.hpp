@@ -100,6 +100,14 @@ struct particles {
     id.resize(k); flags.resize(k); damage.resize(k);
     return map;
   }
+
+  /// The checkpoint fields (engine/checkpoint.hpp), S = particles or const particles.
+  template <class S, class A>
+  static void fields(S& p, A& a) {
+    a.vecs(p.x); a.vecs(p.v); a.vecs(p.w); a.vecs(p.f); a.vecs(p.m);
+    a.vecs(p.acc); a.vecs(p.wacc); a.vecs(p.f_ext);
+    a(p.r); a(p.mass); a(p.inertia); a(p.id); a(p.flags); a(p.damage);
+  }
 };
 
 }  // namespace rptdem::engine

@@ -77,8 +77,8 @@ class protocol {
     const auto& st = stages[index];
     double f = 0.0;
     if (st.steps > 0) f = static_cast<double>(stage_step) / static_cast<double>(st.steps);
-    else if (st.duration_rpt > 0.0) f = (s.t_rpt - stage_t0) / st.duration_rpt;
-    else if (st.duration_lab > 0.0) f = (s.t_rpt - stage_t0) * s.settings.lab_map / st.duration_lab;
+    else if (st.duration_rpt > 0.0) f = (s.t_rpt() - stage_t0) / st.duration_rpt;
+    else if (st.duration_lab > 0.0) f = (s.t_rpt() - stage_t0) * s.settings.lab_map / st.duration_lab;
     else if (st.max_steps > 0) f = static_cast<double>(stage_step) / static_cast<double>(st.max_steps);
     return f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
   }
@@ -111,15 +111,15 @@ class protocol {
  private:
   void begin(Sim& s, stage<Sim>& st) {
     stage_step = 0;
-    stage_t0 = s.t_rpt;
+    stage_t0 = s.t_rpt();
     static_reached = false;
     ramp_from.assign(st.axes.size(), 0.0);
     for (std::size_t k = 0; k < st.axes.size(); ++k) {
       const auto& a = st.axes[k];
-      auto& c = s.groups.at(a.group).axis.at(static_cast<std::size_t>(a.axis));
+      auto& c = s.group(a.group).axis.at(static_cast<std::size_t>(a.axis));
       // A servo continuing from a servo ramps from its current target; from anything else
       // it ramps from the stress the wall measures now.
-      ramp_from[k] = c.mode == drive::servo ? c.target : s.groups[a.group].measured(a.axis);
+      ramp_from[k] = c.mode == drive::servo ? c.target : s.groups()[a.group].measured(a.axis);
       c.mode = a.mode;
       c.velocity = a.velocity;
       if (a.area > 0.0) c.area = a.area;
@@ -155,7 +155,7 @@ class protocol {
   void adapt_after(Sim& s, const stage<Sim>& st) {
     if (stage_step % st.adapt.every != 0 || adapt_n == 0) return;
     const double k = st.adapt.next(kappa_now, adapt_sum / static_cast<double>(adapt_n),
-                                   s.t_rpt - stage_t0);
+                                   s.t_rpt() - stage_t0);
     adapt_sum = 0.0;
     adapt_n = 0;
     if (k == kappa_now) return;
@@ -169,7 +169,7 @@ class protocol {
     for (std::size_t k = 0; k < st.axes.size(); ++k) {
       const auto& a = st.axes[k];
       if (a.mode != drive::servo) continue;
-      auto& c = s.groups[a.group].axis[static_cast<std::size_t>(a.axis)];
+      auto& c = s.groups()[a.group].axis[static_cast<std::size_t>(a.axis)];
       const double g = a.ramp_fraction > 0.0 ? std::min(1.0, f / a.ramp_fraction) : 1.0;
       c.target = ramp_from[k] + (a.target - ramp_from[k]) * g;
     }
@@ -177,8 +177,8 @@ class protocol {
 
   bool finished(Sim& s, const stage<Sim>& st) {
     if (st.steps > 0 && stage_step >= st.steps) return true;
-    if (st.duration_rpt > 0.0 && s.t_rpt - stage_t0 >= st.duration_rpt) return true;
-    if (st.duration_lab > 0.0 && (s.t_rpt - stage_t0) * s.settings.lab_map >= st.duration_lab)
+    if (st.duration_rpt > 0.0 && s.t_rpt() - stage_t0 >= st.duration_rpt) return true;
+    if (st.duration_lab > 0.0 && (s.t_rpt() - stage_t0) * s.settings.lab_map >= st.duration_lab)
       return true;
     if (st.until_static && stage_step >= st.min_steps && stage_step % st.check_every == 0) {
       bool ok = s.unbalanced_ratio() < st.static_ratio;
