@@ -1,16 +1,17 @@
 // engine/install.hpp: installation of the bonded material after genesis (theory §3.9, 4):
 // every grain pair with contact gap g_c <= g_i gets a contact; the hybrid assignment
-// (rptdem/hybrid/assignment.hpp, exact fraction or pair hash, LM fraction and seed from the
-// config) chooses LM or flat joint; a flat joint's type (bonded / gapped / slit with
-// fractions phi_B, phi_G) and strengths (normal, truncated > 0) are drawn per pair from the
-// pair hash, so they do not depend on contact order or thread count. A flat joint replacing
-// a loaded LM contact starts with that force (PFC "initialize force"), so an equilibrated
-// sample stays at rest.
+// (rptdem/hybrid/assignment.hpp, exact fraction or pair hash, the share r_LM of law 0 and
+// seed from the config) chooses law 0 (the LM of the paper's hybrid) or the bonding law (its
+// flat joint). A bond's kind (bonded / gapped / slit with fractions phi_B, phi_G) and
+// strengths (normal around the law's means, truncated > 0) are drawn per pair from the pair
+// hash, so they do not depend on contact order or thread count; the law makes the bond from
+// them through the host contract (rptdem::BondingLaw). A bond replacing a loaded contact
+// starts with its force (PFC "initialize force"), so an equilibrated sample stays at rest.
 #pragma once
 
 #include "engine/simulation.hpp"
 
-#include "rptdem/contact/flat_joint_params.hpp"
+#include "rptdem/core/host_contract.hpp"
 #include "rptdem/hybrid/assignment.hpp"
 #include "rptdem/hybrid/pair_hash.hpp"
 
@@ -29,9 +30,9 @@ struct install_spec {
   bool exact_fraction = true;    ///< exact fraction by seeded shuffle, else pair-hash draws
   double phi_bonded = 0.9;       ///< phi_B [-]
   double phi_gapped = 0.0;       ///< phi_G [-]; slit = 1 - phi_B - phi_G
-  double sigma_c_sd = 0.0;       ///< standard deviation of sigma_c [Pa] (mean in the FJ params)
+  double sigma_c_sd = 0.0;       ///< standard deviation of sigma_c [Pa] (mean: the law's)
   double coh_sd = 0.0;           ///< standard deviation of c [Pa]
-  bool init_force = true;        ///< bonded/slit joints start with the replaced LM force
+  bool init_force = true;        ///< bonded/slit bonds start with the replaced contact's force
 
   void validate() const {
     check::non_negative("install.gap", gap, "m");
@@ -40,6 +41,12 @@ struct install_spec {
     check::in_range("install.phi_gapped", phi_gapped, "-", 0.0, 1.0 - phi_bonded);
     check::non_negative("install.sigma_c_sd", sigma_c_sd, "Pa");
     check::non_negative("install.coh_sd", coh_sd, "Pa");
+  }
+
+  /// The kind of a bond whose pair drew u in [0, 1): bonded below phi_B, then gapped.
+  bond_kind kind_of(double u) const {
+    return u < phi_bonded ? bond_kind::bonded
+                          : (u < phi_bonded + phi_gapped ? bond_kind::gapped : bond_kind::slit);
   }
 };
 
@@ -64,19 +71,28 @@ inline double positive_normal(double mean, double sd, std::uint64_t i, std::uint
   return mean;
 }
 
+/// Pairs within g_i, those left to law 0 (lm) and the bonds by kind.
 struct install_report {
   std::size_t candidates = 0, lm = 0, bonded = 0, gapped = 0, slit = 0;
+
+  void count(bond_kind k) {
+    (k == bond_kind::bonded ? bonded : (k == bond_kind::gapped ? gapped : slit))++;
+  }
 };
 
-/// Installs the hybrid LM + FJ material: law 0 of Sim must be the LM, law FJ the flat joint.
-template <std::size_t FJ, class Sim>
+/// Installs the bonded material: the pairs the assignment gives law 0 keep their law-0
+/// contact; the others become bonds of law B (by default the assignment's other law), which
+/// must be a rptdem::BondingLaw.
+template <std::size_t B = alternate_model_id, class Sim>
 install_report install_hybrid(Sim& s, const install_spec& spec) {
   spec.validate();
   using model = typename Sim::model;
-  using fj_law = typename model::template law<FJ>;
+  using bond_law = typename model::template law<B>;
+  static_assert(BondingLaw<bond_law>, "install_hybrid: law B must be a rptdem::BondingLaw");
+  using contract = host_traits<bond_law>;
   // The candidates (g_c <= g_i), for the assignment policy.
   s.rebuild_within(spec.gap);
-  s.compute_forces();  // LM forces to hand over
+  s.compute_forces();  // law-0 forces to hand over
   std::vector<particle_pair> cand;
   std::vector<std::size_t> where;
   const auto contacts = s.contacts();
@@ -96,34 +112,30 @@ install_report install_hybrid(Sim& s, const install_spec& spec) {
   }
   // Per contact index: the assigned law (the install() callback sees contact indices).
   std::vector<model_id> by_contact(contacts.size(), default_model_id);
-  for (std::size_t k = 0; k < cand.size(); ++k) by_contact[where[k]] = law[k] == default_model_id ? default_model_id : static_cast<model_id>(FJ);
+  for (std::size_t k = 0; k < cand.size(); ++k) by_contact[where[k]] = law[k] == default_model_id ? default_model_id : static_cast<model_id>(B);
   std::vector<vec<Sim::dim>> force(contacts.size());
   for (std::size_t c = 0; c < contacts.size(); ++c) force[c] = s.contact_force(c);
 
   install_report rep;
   rep.candidates = cand.size();
-  const auto& fp = std::get<FJ>(s.params);
+  const auto& bp = std::get<B>(s.params);
+  const bond_install<Sim::dim> mean = contract::bond_defaults(bp);
   for (auto m : law) rep.lm += m == default_model_id ? 1 : 0;
   auto assign = [&](std::size_t c) { return by_contact[c]; };
   auto make = [&](auto I, std::size_t c, const auto& kin) {
     constexpr std::size_t L = decltype(I)::value;
-    using law_t = typename model::template law<L>;
-    if constexpr (L == FJ) {
+    if constexpr (L == B) {
       const auto& k = s.contacts()[c];  // the list install() rebuilt
-      const std::uint64_t a = s.P.id[k.i], b = s.P.id[k.j];
-      const double u = pair_uniform(a, b, mix64(spec.seed ^ 0x7479706573ull));  // "types"
-      auto in = default_install<Sim::dim>(fp, u < spec.phi_bonded ? fj_interface::bonded
-                                                : (u < spec.phi_bonded + spec.phi_gapped
-                                                       ? fj_interface::gapped
-                                                       : fj_interface::slit));
-      in.sigma_c = positive_normal(fp.sigma_c, spec.sigma_c_sd, a, b, spec.seed, 1);
-      in.coh = positive_normal(fp.coh, spec.coh_sd, a, b, spec.seed, 2);
-      if (spec.init_force && in.type != fj_interface::gapped) in.init_force = force[c];
-      (in.type == fj_interface::bonded ? rep.bonded
-                                       : (in.type == fj_interface::gapped ? rep.gapped : rep.slit))++;
-      return fj_law::initial(std::get<FJ>(s.params), kin, in);
+      const std::uint64_t id1 = s.P.id[k.i], id2 = s.P.id[k.j];
+      bond_install<Sim::dim> bond = mean;
+      bond.kind = spec.kind_of(pair_uniform(id1, id2, mix64(spec.seed ^ 0x7479706573ull)));  // "types"
+      bond.tensile_strength = positive_normal(mean.tensile_strength, spec.sigma_c_sd, id1, id2, spec.seed, 1);
+      bond.cohesion = positive_normal(mean.cohesion, spec.coh_sd, id1, id2, spec.seed, 2);
+      if (spec.init_force && bond.kind != bond_kind::gapped) bond.force = force[c];
+      rep.count(bond.kind);
+      return contract::bond(bp, kin, bond);
     } else {
-      return law_t::initial(std::get<L>(s.params), kin);
+      return model::template law<L>::initial(std::get<L>(s.params), kin);
     }
   };
   // install() rebuilds from the same positions with the same cutoff: the same contact list.
