@@ -5,8 +5,8 @@
 //    LAMMPS' physics (kn 2e5, kt 2/7 kn, mu 0.5, ~3 % normal damping, dt 1e-4, periodic,
 //    no local damping), LM contacts without and with RPT; a lattice packing if no file.
 // Threads: the benchmark argument (1, 2). Counters: s_per_contact_step, s_per_particle_step.
+#include "drivers/rock_material.hpp"
 #include "engine/install.hpp"
-#include "engine/material.hpp"
 #include "engine/simulation.hpp"
 
 #include "rptdem/contact/flat_joint.hpp"

@@ -3,10 +3,10 @@
 // servo (theory §5.6), with the output contract of docs/engine.md (history.csv,
 // summary.json, config.toml, vtk/, plots/), a progress line, and checkpoint/restart.
 //   rptdem_engine_run --preset quick --out out/run --set load.stress=[3e5,5e5]
+#include "drivers/driver_config.hpp"
+#include "drivers/driver_schema.hpp"
 #include "engine/box.hpp"
-#include "engine/driver_config.hpp"
 #include "engine/checkpoint.hpp"
-#include "engine/driver_schema.hpp"
 #include "engine/genesis.hpp"
 #include "engine/install.hpp"
 #include "engine/output.hpp"

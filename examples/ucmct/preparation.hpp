@@ -8,7 +8,7 @@
 #include "specimen.hpp"
 #include "ucmct_config.hpp"
 
-#include "engine/driver_config.hpp"
+#include "drivers/driver_config.hpp"
 #include "engine/genesis.hpp"
 #include "engine/install.hpp"
 

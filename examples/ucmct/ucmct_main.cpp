@@ -20,7 +20,7 @@
 #include "ucmct_schema.hpp"
 #include "ucmct_summary.hpp"
 
-#include "engine/driver_config.hpp"
+#include "drivers/driver_config.hpp"
 #include "engine/output.hpp"
 #include "engine/protocol.hpp"
 

@@ -5,7 +5,7 @@
 // sigma_peak this run measures in its own short-term test, never absolute numbers.
 #pragma once
 
-#include "engine/driver_config.hpp"
+#include "drivers/driver_config.hpp"
 #include "io/config.hpp"
 
 namespace ucmct {

@@ -3,9 +3,9 @@
 // tests.
 #pragma once
 
+#include "drivers/rock_material.hpp"
 #include "engine/genesis.hpp"
 #include "engine/install.hpp"
-#include "engine/material.hpp"
 #include "engine/protocol.hpp"
 #include "rptdem/contact/flat_joint.hpp"
 #include "rptdem/contact/linear.hpp"

@@ -3,7 +3,7 @@
 #include <doctest/doctest.h>
 
 #if defined(RPTDEM_ENGINE_HAVE_IO)
-#include "engine/driver_schema.hpp"
+#include "drivers/driver_schema.hpp"
 #include "io/errors.hpp"
 
 #include <filesystem>

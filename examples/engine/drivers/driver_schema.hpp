@@ -1,9 +1,9 @@
-// engine/driver_schema.hpp: the config keys of rptdem_engine_run (a bonded sample: genesis,
+// drivers/driver_schema.hpp: the config keys of rptdem_engine_run (a bonded sample: genesis,
 // installation, confinement, then axial creep stages) and its presets. Every key has a
 // unit and a check, so a bad value is an error naming the key (io/config.hpp).
 #pragma once
 
-#include "engine/driver_config.hpp"
+#include "drivers/driver_config.hpp"
 #include "io/config.hpp"
 
 namespace rptdem::engine {
@@ -15,7 +15,7 @@ inline io::schema driver_schema() {
   s.real("sample.width", 0.01, "m", "box width (x)", positive());
   s.real("sample.height", 0.02, "m", "box height (y, the loading axis)", positive());
   s.real("sample.depth", 0.01, "m", "box depth (z, 3D only)", positive());
-  declare_bound_keys(s, {});  // sample, laws, hybrid, RPT set, host (engine/driver_config.hpp)
+  declare_bound_keys(s, {});  // sample, laws, hybrid, RPT set, host (drivers/driver_config.hpp)
   // kappa is the driver's clock, not a bound key: each driver names its own (theory §1.6.8).
   s.real("host.kappa", 1.0, "-", "RPT time scale dt_RPT/dt_DEM of every stage", positive());
   s.real("load.confinement", 1e5, "Pa", "lateral servo stress during loading", non_negative());

@@ -1,5 +1,6 @@
-// engine/material.hpp: one rock's contact parameters for the engine's LM + flat-joint hybrid
-// and its walls, set in one place for every driver, test and benchmark.
+// drivers/rock_material.hpp: the examples' rock: the contact parameters of the LM + flat-joint
+// hybrid and of its walls, set in one place for every driver, test and benchmark. It knows
+// the laws' params; the engine itself (engine/) knows laws only through the host contract.
 #pragma once
 
 #include "rptdem/contact/material.hpp"

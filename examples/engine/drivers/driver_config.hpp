@@ -1,13 +1,13 @@
-// engine/driver_config.hpp: the sample, material and host keys of the drivers' config
-// schemas (engine/driver_schema.hpp, and the cases' schemas), declared once and bound to a
+// drivers/driver_config.hpp: the sample, material and host keys of the drivers' config
+// schemas (drivers/driver_schema.hpp, and the cases' schemas), declared once and bound to a
 // simulation's genesis, installation, law parameters and settings. One declaration and one
 // binding for every driver, so a key means the same thing in rptdem_engine_run and in each
 // case, and a key added here reaches all of them.
 #pragma once
 
+#include "drivers/rock_material.hpp"
 #include "engine/genesis.hpp"
 #include "engine/install.hpp"
-#include "engine/material.hpp"
 #include "io/config.hpp"
 
 #include "rptdem/kinetics/presets.hpp"
