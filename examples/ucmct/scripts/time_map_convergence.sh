@@ -17,8 +17,8 @@
 #                                                  [rptdem_ucmct options...]
 # e.g. ... build out/convergence 5 --jobs 2 --preset quick
 # Writes OUT/convergence_stages.csv (level,seed,stage,stress_ratio,creep_strain,
-# quasi_static_lab_h,failed,collapse_strain), OUT/convergence_rates.csv (level,stage,t_h,
-# mean_rate_per_h,seeds), OUT/convergence.csv (the comparison of each level with the next)
+# quasi_static_lab_h,failed,collapse_strain), OUT/convergence_rates.csv (level,stage,
+# bin,t_h,mean_rate_per_h,seeds), OUT/convergence.csv (the comparison of each level with the next)
 # and OUT/convergence_rates.png (the binned rates of every level overlaid, per stage).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -70,20 +70,21 @@ for l in $(seq 0 $((levels - 1))); do
   done
 done
 
-# Log-binned rates: per seed and stage, bins of t (from the settled hold start) with edges
-# 1e-3 T_k 10^(j/5) inside the quasi-static part; the rate of a bin is the strain difference
-# across it (strain interpolated at its edges) over its width. Mean over the seeds per bin.
+# Log-binned rates: per seed and stage, bins j of t (from the settled hold start) with edges
+# 1e-3 T_k 10^(j/5) (T_k = creep.stage_lab_h) inside the quasi-static part; the rate of a bin is the strain difference
+# across it (strain interpolated at its edges) over its width. Mean over the seeds per bin
+# (the bins of one index, at the first seed's centre: the seeds' T_k differ by seconds).
 rates="$out/convergence_rates.csv"
-echo "level,stage,t_h,mean_rate_per_h,seeds" > "$rates"
+echo "level,stage,bin,t_h,mean_rate_per_h,seeds" > "$rates"
 for l in $(seq 0 $((levels - 1))); do
   for k in $(seq 1 "$n"); do
     d="$out/level_$l/seed_$k"
-    awk -F, -v stages="$d/stages.csv" '
+    awk -F, -v stages="$d/stages.csv" -v tk="$(val creep.stage_lab_h)" '
       BEGIN {
         while ((getline line < stages) > 0) {
           if (++m == 1) continue
           split(line, f, ",")
-          s = f[1]; t0[s] = f[11] + f[12]; qs[s] = f[13]; tk[s] = f[4]
+          s = f[1]; t0[s] = f[11] + f[12]; qs[s] = f[13]
         }
       }
       NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
@@ -95,17 +96,17 @@ for l in $(seq 0 $((levels - 1))); do
       }
       END {
         for (s in t0) {
-          lo = 1e-3 * tk[s]
+          lo = 1e-3 * tk
           for (j = 0; ; j++) {
             a = lo * 10 ^ (j / 5); b = lo * 10 ^ ((j + 1) / 5)
-            if (b > qs[s] || b > tk[s]) break
-            printf "%s,%.6g,%.8g\n", s, sqrt(a * b), (at(s, t0[s] + b) - at(s, t0[s] + a)) / (b - a)
+            if (b > qs[s] || b > tk) break
+            printf "%s,%d,%.6g,%.8g\n", s, j, sqrt(a * b), (at(s, t0[s] + b) - at(s, t0[s] + a)) / (b - a)
           }
         }
       }' "$d/history.csv"
-  done | awk -F, -v l="$l" '{ k = $1 "," $2; sum[k] += $3; cnt[k]++ }
-    END { for (k in sum) printf "%s,%s,%.8g,%d\n", l, k, sum[k] / cnt[k], cnt[k] }' |
-    sort -t, -k2,2n -k3,3g >> "$rates"
+  done | awk -F, -v l="$l" '{ k = $1 "," $2; if (!(k in t)) t[k] = $3; sum[k] += $4; cnt[k]++ }
+    END { for (k in sum) { split(k, f, ","); printf "%s,%s,%s,%s,%.8g,%d\n", l, f[1], f[2], t[k], sum[k] / cnt[k], cnt[k] } }' |
+    sort -t, -k2,2n -k3,3n >> "$rates"
 done
 
 # Level L against level L+1: the worst relative change of a hold's mean creep strain (holds
@@ -132,9 +133,9 @@ for l in $(seq 0 $((levels - 2))); do
       }
       while ((getline line < rates) > 0) {
         split(line, f, ",")
-        if (f[5] != n) continue
-        if (f[1] == l) A[f[2], f[3]] = f[4]
-        if (f[1] == r) B[f[2], f[3]] = f[4]
+        if (f[6] != n) continue
+        if (f[1] == l) A[f[2], f[3]] = f[5]
+        if (f[1] == r) B[f[2], f[3]] = f[5]
       }
       m = 0
       for (k in A) if ((k in B) && B[k] != 0) { x = A[k] / B[k] - 1; v[++m] = x < 0 ? -x : x }
@@ -164,7 +165,7 @@ if command -v gnuplot > /dev/null; then
       echo "set title 'stage $s'"
       printf "plot"
       for l in $(seq 0 $((levels - 1))); do
-        printf " '%s' using (\$1 == %d && \$2 == %d ? \$3 : 1/0):4 with linespoints title 'level %d'," "$rates" "$l" "$s" "$l"
+        printf " '%s' using (\$1 == %d && \$2 == %d ? \$4 : 1/0):5 with linespoints title 'level %d'," "$rates" "$l" "$s" "$l"
       done
       echo ""
     done
