@@ -333,6 +333,13 @@ struct flat_joint_model {
     if (!(res.fn > 0.0)) {
       t.f1 = t.f2 = 0.0;
       en.residual = false;
+    } else if (en.residual) {
+      // The residual limit is the unbonded one with c_r, on the normal force the element
+      // now carries: one pressure for the cap and the force (3D quadrature included).
+      fj_element_state<Dim> broken = s.elem[static_cast<std::size_t>(e)];
+      broken.residual = true;
+      const double ae = element_area(ge, f.radius);
+      coulomb_cap(p, k, ae, f.ks * ae, res.fn, broken, t, en, r);
     }
     auto& b = r.breaks[static_cast<std::size_t>(r.break_count++)];
     b.element = e;
@@ -344,7 +351,8 @@ struct flat_joint_model {
   }
 
   /// Strength of a bonded element of area ae (3.6 steps 1-2): tension -sigma > sigma_c, or
-  /// shear |F_s| > (c + sigma tan phi) A_e, which leaves the residual or zero shear force.
+  /// shear |F_s| > (c + sigma tan phi) A_e, which drops the shear force (M_r = 0) or marks
+  /// the element residual; bonded_step then caps it at mu F_n + A_e c_r (M_r = 1).
   static break_mode strength_check(const params& p, const state& s, double kn, double ae,
                                    element_trial& t, fj_element_state<Dim>& en) {
     const double sigma = -kn * t.gap;  // mean element pressure = F_n/A_e (fj_sigma)
@@ -355,12 +363,6 @@ struct flat_joint_model {
     const double fs_mag = fj::norm2(t.f1, t.f2);
     if (!(fs_mag > (s.coh + sigma * p.tan_phi()) * ae)) return break_mode::none;
     if (p.res_mode == fj_residual::residual) {
-      const double cap = ae * (p.coh_res + p.mu * std::max(sigma, 0.0));
-      if (fs_mag > cap) {
-        const double c = cap / fs_mag;
-        t.f1 *= c;
-        t.f2 *= c;
-      }
       en.residual = true;
     } else {
       t.f1 = t.f2 = 0.0;

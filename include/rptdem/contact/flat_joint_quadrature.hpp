@@ -289,6 +289,9 @@ inline resultant3 unbonded_sector(const sector& e, double radius, double gs, dou
     r.pt += sign * (kn * g4 / (12.0 * w3)) * (cw * dt2 + sw * dt1);
     r.energy += sign * (0.5 * kn * g4 / (12.0 * w2)) * dt1;
   }
+  // The pressure is >= 0, so is its integral; a sum <= 0 is the round-off of the regular
+  // and opening-line parts cancelling over a sliver: the element is open (no tension).
+  if (!(r.fn > 0.0)) return {};
   return r;
 }
 
