@@ -1,6 +1,12 @@
 # Options for the project's own code (tests, examples, benchmarks); never for consumers.
 add_library(rptdem_project_options INTERFACE)
-target_compile_options(rptdem_project_options INTERFACE -Wall -Wextra -Wpedantic -Werror)
+target_compile_options(rptdem_project_options INTERFACE -Wall -Wextra -Wpedantic)
+# Warnings as errors: off for users (a newer compiler's new warning must not break their
+# build), on in scripts/run_tests.sh, which keeps the code warning-free.
+option(RPTDEM_WERROR "Treat warnings in the project's own code as errors" OFF)
+if(RPTDEM_WERROR)
+  target_compile_options(rptdem_project_options INTERFACE -Werror)
+endif()
 # No fused multiply-add contraction: where the CPU has FMA the compiler would fuse a * b + c
 # by its own choice, so builds for different CPUs or flags would round differently, and a
 # chaotic DEM run would then differ from step one. With it off, -march=native (below), -O2 and

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds everything with warnings as errors, runs the whole test suite with ctest, then
-# builds and runs the unit, conformance, I/O and tool tests again under AddressSanitizer +
-# UndefinedBehaviorSanitizer.
+# Builds everything (RelWithDebInfo) with warnings as errors (RPTDEM_WERROR, off by default
+# for users), runs the whole test suite with ctest, then builds and runs the unit,
+# conformance, I/O and tool tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
 # The LAMMPS adapter (examples/lammps) is built and tested too: its packages are installed
 # and its CMake option is on here (it is off by default for users).
 # Build trees: build/ and build-sanitize/ (override with RPTDEM_BUILD_DIR).
@@ -12,13 +12,13 @@ jobs=$(nproc 2> /dev/null || echo 2)
 build=${RPTDEM_BUILD_DIR:-build}
 
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRPTDEM_NATIVE=ON \
-  -DRPTDEM_LAMMPS=ON > /dev/null
+  -DRPTDEM_LAMMPS=ON -DRPTDEM_WERROR=ON > /dev/null
 cmake --build "$build" -j "$jobs"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
 
 # Second pass: unit tests under ASan + UBSan (any report aborts the run).
 san="$build-sanitize"
-cmake -S . -B "$san" -DCMAKE_BUILD_TYPE=Debug -DRPTDEM_SANITIZE=ON \
+cmake -S . -B "$san" -DCMAKE_BUILD_TYPE=Debug -DRPTDEM_SANITIZE=ON -DRPTDEM_WERROR=ON \
   -DRPTDEM_BUILD_BENCHMARKS=OFF -DRPTDEM_BUILD_EXAMPLES=ON > /dev/null
 targets=(rptdem_unit_tests)
 available=$(cmake --build "$san" --target help)  # not piped into grep -q: SIGPIPE + pipefail

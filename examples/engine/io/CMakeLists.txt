@@ -22,7 +22,8 @@ target_compile_features(rptdem_engine_io PUBLIC cxx_std_20)
 target_link_libraries(rptdem_engine_io
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11 OpenMP::OpenMP_CXX)
-# -Werror (and the sanitizers) for our own sources, whenever the project defines them.
+# The warnings (-Werror with RPTDEM_WERROR) and the sanitizers for our own sources, whenever
+# the project defines them.
 if(TARGET rptdem_project_options)
   target_link_libraries(rptdem_engine_io PRIVATE rptdem_project_options)
 endif()
