@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstddef>
 #include <string>
 
 namespace rptdem::tools {
@@ -40,6 +41,19 @@ inline void add_hold_start_options(CLI::App& app, double& hold_tolerance, double
   app.add_option("--static-ratio", static_ratio,
                  "the hold starts later, at the first row from there with the --unbalanced "
                  "column <= this: settled under the load (0: at the load on)")
+      ->capture_default_str();
+}
+
+/// A count option that refuses a value outside [lo, hi] as given, before it is converted:
+/// CLI11 would otherwise turn "-1" into 2^64 - 1 for an unsigned target.
+inline CLI::Option* add_count_option(CLI::App& app, const std::string& name, std::size_t& count,
+                                     const std::string& description, std::size_t lo,
+                                     std::size_t hi) {
+  CLI::Validator range = CLI::Range(static_cast<long long>(lo), static_cast<long long>(hi));
+  range.description("");
+  return app.add_option(name, count, description + " [" + std::to_string(lo) + ", " +
+                                         std::to_string(hi) + "]")
+      ->check(range)
       ->capture_default_str();
 }
 

@@ -70,8 +70,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   add_hold_start_options(app, opt.hold_tolerance, opt.static_ratio,
                          "the load is on", "after --ramp-fraction");
-  app.add_option("--min-rows", opt.min_rows, "fewer rows: stage not analysed")
-      ->capture_default_str();
+  add_count_option(app, "--min-rows", opt.min_rows, "fewer rows: stage not analysed", 3, max_count);
 
   return run_tool(app, argc, argv, "rptdem_creep_signature", [&] {
     if (single_stage) cols.stage.clear();

@@ -24,11 +24,10 @@ int main(int argc, char** argv) {
   add_column_options(app, cols);
   add_hold_start_options(app, opt.hold_tolerance, opt.static_ratio,
                          "each run's stage is aligned where its load is on:", "at the stage's first row");
-  app.add_option("--points", opt.uniform_points, "grid points per stage, evenly spaced in time")
-      ->capture_default_str();
-  app.add_option("--log-points", opt.geometric_points,
-                 "further grid points per stage, evenly spaced in log time")
-      ->capture_default_str();
+  add_count_option(app, "--points", opt.uniform_points,
+                   "grid points per stage, evenly spaced in time", 2, max_grid_points);
+  add_count_option(app, "--log-points", opt.geometric_points,
+                   "further grid points per stage, evenly spaced in log time", 0, max_grid_points);
   app.add_option("--output,-o", output, "output CSV (default: stdout)");
   return run_tool(app, argc, argv, "rptdem_history_mean", [&] {
     std::vector<history> runs;

@@ -10,13 +10,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <exception>
 #include <iostream>
 
 namespace rptdem::tools {
 
 /// Parses argv into `app` (--help: exit code 0; a usage error or an option given an empty
 /// value: 2), then returns body(). Bad input (input_error) or a bad option value
-/// (rptdem::parameter_error) from body is printed as "PROGRAM: what" and gives 2.
+/// (rptdem::parameter_error) from body, or any other std::exception, is printed as
+/// "PROGRAM: what" and gives 2.
 template <class Body>
 int run_tool(CLI::App& app, int argc, char** argv, const char* program, Body&& body) {
   try {
@@ -31,9 +33,7 @@ int run_tool(CLI::App& app, int argc, char** argv, const char* program, Body&& b
   }
   try {
     return body();
-  } catch (const input_error& e) {
-    std::cerr << program << ": " << e.what() << "\n";
-  } catch (const rptdem::parameter_error& e) {
+  } catch (const std::exception& e) {  // input_error, parameter_error, also std::bad_alloc
     std::cerr << program << ": " << e.what() << "\n";
   }
   return 2;

@@ -173,6 +173,13 @@ TEST_CASE("ensemble mean: bad input is refused, naming what is wrong") {
   bad.uniform_points = 1;
   CHECK_THROWS_WITH_AS(ensemble_mean({make_run(run_a), make_run(run_b)}, bad),
                        doctest::Contains("'uniform_points' = 1"), rptdem::parameter_error);
+  bad.uniform_points = 100000000000;  // a grid no machine holds: refused, not std::bad_alloc
+  CHECK_THROWS_WITH_AS(ensemble_mean({make_run(run_a), make_run(run_b)}, bad),
+                       doctest::Contains("'uniform_points' = 1e+11"),
+                       rptdem::parameter_error);
+  bad = ensemble_options{};
+  bad.geometric_points = static_cast<std::size_t>(-1);
+  CHECK_THROWS_AS(ensemble_mean({make_run(run_a), make_run(run_b)}, bad), rptdem::parameter_error);
 }
 
 TEST_CASE("ensemble mean: with static_ratio each run is aligned where it settles") {

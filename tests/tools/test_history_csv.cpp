@@ -88,6 +88,20 @@ TEST_CASE("csv: a non-integer stage id and an all-NaN history are errors") {
   CHECK_THROWS_AS(read_csv_file("this/file/does/not/exist.csv"), input_error);
 }
 
+TEST_CASE("csv: a stage id beyond 1e15 and a directory are errors that say so") {
+  const auto msg = error_of(parse("t_s,eps,stage\n0,0,1e30\n"), names());
+  CHECK(msg.find("1e+30") != std::string::npos);
+  CHECK(msg.find("must lie in") != std::string::npos);
+  CHECK(make_history(parse("t_s,eps,stage\n0,0,-1000000000000000\n"), names()).stage[0] ==
+        -1000000000000000L);
+  try {
+    read_csv_file(".");
+    FAIL("no throw");
+  } catch (const input_error& e) {
+    CHECK(std::string(e.what()).find("is a directory") != std::string::npos);
+  }
+}
+
 TEST_CASE("csv: no stage column means one stage 0; flags accept true/false") {
   auto c = names();
   c.stage.clear();

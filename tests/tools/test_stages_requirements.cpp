@@ -20,10 +20,10 @@ constexpr double T = 100.0;
 // Stages of linear creep at stresses 10, 20, ... with rates b_k (any list), T each.
 history multistage(const std::vector<double>& rates, bool with_cracks = false) {
   history h;
-  h.columns.time = "t";
-  h.columns.strain = "eps";
-  h.columns.stage = "stage";
-  h.columns.stress = "sigma";
+  // Built whole, not assigned member by member: GCC 12 at -O3 reports a false
+  // -Wrestrict inside std::string::operator=(const char*) here (GCC PR 105329).
+  h.columns = {.time = "t", .strain = "eps", .stage = "stage", .failure_flag = "",
+               .cracks = "", .stress = "sigma", .stress_target = "", .unbalanced = ""};
   double t0 = 0.0, e0 = 0.0;
   for (std::size_t k = 0; k < rates.size(); ++k) {
     for (int i = 0; i <= 200; ++i) {
@@ -208,4 +208,17 @@ TEST_CASE("options: validate() names the bad option") {
   o = {};
   o.primary_mid = 0.01;  // below primary_early
   CHECK_THROWS_AS(o.validate(), rptdem::parameter_error);
+  // Counts are bounded above too: a negative count wrapped to unsigned is refused.
+  o = {};
+  o.min_rows = static_cast<std::size_t>(-1);
+  CHECK_THROWS_AS(o.validate(), rptdem::parameter_error);
+  o = {};
+  o.grid_intervals = 100000000;
+  CHECK_THROWS_AS(o.validate(), rptdem::parameter_error);
+}
+
+TEST_CASE("requirements: a stage number beyond the ids a history holds is refused") {
+  CHECK_THROWS_AS(parse_requirement("primary:-99999999999999999999-5"), input_error);
+  CHECK_THROWS_AS(parse_requirement("primary:0-9223372036854775807"), input_error);
+  CHECK_NOTHROW(parse_requirement("primary:-3-5"));
 }

@@ -307,14 +307,17 @@ void analysis_options::validate() const {
   positive("burst_factor", burst_factor, "-");
   in_range("rank_correlation_min", rank_correlation_min, "-", -1.0, 1.0);
   in_range("stress_r2_min", stress_r2_min, "-", 0.0, 1.0);
-  if (stress_stages_min < 2)
+  // Counts have upper bounds too: a wrapped negative one is huge, and grid_intervals sizes
+  // an allocation.
+  if (stress_stages_min < 2 || stress_stages_min > max_count)
     throw parameter_error("stress_stages_min", static_cast<double>(stress_stages_min), "-",
-                          "must be >= 2");
-  if (min_rows < 3)
-    throw parameter_error("min_rows", static_cast<double>(min_rows), "-", "must be >= 3");
-  if (grid_intervals < 20)
+                          "must lie in [2, 1000000000]");
+  if (min_rows < 3 || min_rows > max_count)
+    throw parameter_error("min_rows", static_cast<double>(min_rows), "-",
+                          "must lie in [3, 1000000000]");
+  if (grid_intervals < 20 || grid_intervals > max_grid_intervals)
     throw parameter_error("grid_intervals", static_cast<double>(grid_intervals), "-",
-                          "must be >= 20");
+                          "must lie in [20, 1000000]");
 }
 
 double rank_correlation(const std::vector<double>& a, const std::vector<double>& b) {

@@ -19,6 +19,10 @@
 namespace rptdem::tools {
 
 /// Thresholds (theory §7.2 [PROPOSED] values as defaults) and numerical choices.
+/// Upper bounds of the options' counts: min_rows and stress_stages_min [-], grid_intervals.
+inline constexpr std::size_t max_count = 1000000000;
+inline constexpr std::size_t max_grid_intervals = 1000000;
+
 struct analysis_options {
   double window_fraction = 0.02;       ///< [-] moving-average window / T_k (full width)
   double primary_early = 0.05;         ///< [-] early time of the primary ratio / T_k
@@ -45,9 +49,9 @@ struct analysis_options {
   double burst_factor = 10.0;          ///< [-] crack rate near failure / secondary value
   double rank_correlation_min = 0.7;   ///< [-] Spearman(rate, crack rate) at least
   double stress_r2_min = 0.9;          ///< [-] R^2 of ln(rate_min) vs stress at least
-  std::size_t stress_stages_min = 3;   ///< stages needed for the stress fit
-  std::size_t min_rows = 5;            ///< fewer rows: the stage is reported, not analysed
-  std::size_t grid_intervals = 200;    ///< analysis grid per stage (window = 4 intervals)
+  std::size_t stress_stages_min = 3;   ///< stages needed for the stress fit, [2, 1e9]
+  std::size_t min_rows = 5;            ///< fewer rows: the stage is reported, not analysed, [3, 1e9]
+  std::size_t grid_intervals = 200;    ///< analysis grid per stage (window = 4 intervals), [20, 1e6]
 
   /// Throws rptdem::parameter_error naming the option, its value and unit.
   void validate() const;

@@ -33,9 +33,13 @@ void ensemble_options::validate() const {
   using namespace rptdem::check;
   in_range("hold_tolerance", hold_tolerance, "-", 0.0, 0.5);
   in_range("static_ratio", static_ratio, "-", 0.0, 1.0);
-  if (uniform_points < 2)
+  // The grid is allocated per stage: bounded, so that a typo cannot ask for terabytes.
+  if (uniform_points < 2 || uniform_points > max_grid_points)
     throw parameter_error("uniform_points", static_cast<double>(uniform_points), "-",
-                          "must be >= 2");
+                          "must lie in [2, 1000000]");
+  if (geometric_points > max_grid_points)
+    throw parameter_error("geometric_points", static_cast<double>(geometric_points), "-",
+                          "must lie in [0, 1000000]");
 }
 
 ensemble_result ensemble_mean(const std::vector<history>& runs, const ensemble_options& opt) {

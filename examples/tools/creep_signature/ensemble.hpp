@@ -20,6 +20,9 @@
 
 namespace rptdem::tools {
 
+/// Largest grid of one stage (each option) [points].
+inline constexpr std::size_t max_grid_points = 1000000;
+
 struct ensemble_options {
   /// [-] > 0: align every run at the row where its load comes on (needs the stress and
   /// stress-target columns); 0: at the stage's first row.
@@ -27,8 +30,8 @@ struct ensemble_options {
   /// [-] > 0: then at its first row from there whose unbalanced-force ratio is at most this
   /// (settled_time; needs the unbalanced column), as the checker starts its hold.
   double static_ratio = 0.0;
-  std::size_t uniform_points = 2000;    ///< grid points evenly spaced in tau
-  std::size_t geometric_points = 400;   ///< more, spaced evenly in ln tau (the early creep)
+  std::size_t uniform_points = 2000;    ///< grid points evenly spaced in tau, [2, 1e6]
+  std::size_t geometric_points = 400;   ///< more, spaced evenly in ln tau (early creep), [0, 1e6]
   void validate() const;                ///< throws rptdem::parameter_error
 };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <istream>
 #include <limits>
@@ -13,6 +14,8 @@ namespace rptdem::tools {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+/// Largest stage id: integers up to here are exact in a double and fit in a long.
+constexpr double max_stage_id = 1e15;
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
@@ -84,11 +87,14 @@ table read_csv(std::istream& in, const std::string& source) {
       t.columns[c].push_back(c < fields.size() ? parse(fields[c]) : nan);
     ++t.rows;
   }
-  if (!have_header) throw input_error(source + ": no header line (empty file?)");
+  if (!have_header) throw input_error(source + ": no header line (the file is empty or holds only comments)");
   return t;
 }
 
 table read_csv_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw input_error("history file '" + path + "' is a directory, not a CSV file");
   std::ifstream f(path);
   if (!f) throw input_error("cannot open history file '" + path + "'");
   return read_csv(f, path);
@@ -123,6 +129,12 @@ history make_history(const table& t, const column_names& names) {
       std::ostringstream os;
       os << "column '" << names.stage << "' (stage) holds the non-integer value " << st
          << " in data row " << r + 1;
+      throw input_error(os.str());
+    }
+    if (std::abs(id) > max_stage_id) {  // also where a long would not hold it exactly
+      std::ostringstream os;
+      os << "column '" << names.stage << "' (stage) holds the value " << st << " in data row "
+         << r + 1 << ": stage ids must lie in [-" << max_stage_id << ", " << max_stage_id << "]";
       throw input_error(os.str());
     }
     h.time.push_back(time[r]);

@@ -65,7 +65,7 @@ struct history {
 };
 
 /// Picks the named columns out of `t`; throws input_error for a missing column (naming it),
-/// a non-integer stage value, or no usable row at all.
+/// a non-integer stage value or one beyond +-1e15, or no usable row at all.
 history make_history(const table& t, const column_names& names);
 
 }  // namespace rptdem::tools

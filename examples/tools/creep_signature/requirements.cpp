@@ -2,8 +2,9 @@
 #include "creep_signature/requirements.hpp"
 
 #include <algorithm>
-#include <cstdlib>
+#include <charconv>
 #include <set>
+#include <system_error>
 
 namespace rptdem::tools {
 namespace {
@@ -27,11 +28,13 @@ constexpr named names[] = {
   throw input_error("bad --require '" + spec + "': " + why);
 }
 
+// A whole integer within the stage ids a history can hold (+-1e15, history.hpp), so that
+// no range arithmetic below can overflow.
 bool parse_long(const std::string& s, long& v) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  v = std::strtol(s.c_str(), &end, 10);
-  return *end == '\0';
+  const char* last = s.data() + s.size();
+  const auto r = std::from_chars(s.data(), last, v);
+  return r.ec == std::errc() && r.ptr == last && v >= -1000000000000000L &&
+         v <= 1000000000000000L;
 }
 
 stage_selector parse_item(const std::string& spec, const std::string& item) {
