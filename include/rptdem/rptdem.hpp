@@ -3,11 +3,13 @@
 
 #include "rptdem/version.hpp"
 
+#include "rptdem/core/bounds.hpp"
 #include "rptdem/core/concepts.hpp"
 #include "rptdem/core/energy.hpp"
 #include "rptdem/core/events.hpp"
 #include "rptdem/core/kinematics.hpp"
 #include "rptdem/core/kinematics_builders.hpp"
+#include "rptdem/core/kinematics_check.hpp"
 #include "rptdem/core/parameter_error.hpp"
 #include "rptdem/core/shear_frame.hpp"
 #include "rptdem/core/vec.hpp"

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "rptdem/contact/flat_joint.hpp"
+#include "rptdem/core/kinematics_check.hpp"
 #include "test_flat_joint_support.hpp"
 
 #include <cmath>
@@ -216,4 +217,51 @@ TEST_CASE_TEMPLATE("evaluate() keeps no state between calls: two friction angles
   CHECK(differ > 0);  // the angles matter in this loading
   CHECK(ra.back().bonded == 0);  // both broke within the run
   CHECK(rb.back().bonded == 0);
+}
+
+TEST_CASE_TEMPLATE("flat_joint params: values that used to give inf or NaN are refused", Law, law2,
+                   law3) {
+  using P = typename Law::params;
+  expect_bad<Law>([](P& p) { p.emod = 35e9; p.kratio = 1e-310; }, "kratio", "-");
+  expect_bad<Law>([](P& p) { p.radius = 1e200; }, "radius", "m");
+  expect_bad<Law>([](P& p) { p.radius = 1e-300; }, "radius", "m");
+  expect_bad<Law>([](P& p) { p.rmul = 1e200; }, "rmul", "-");
+  expect_bad<Law>([](P& p) { p.kn = 1e300; }, "kn", "Pa/m");
+  expect_bad<Law>([](P& p) { p.emod = 1e300; p.kratio = 2.0; }, "emod", "Pa");
+  expect_bad<Law>([](P& p) { p.sigma_c = 1e300; }, "sigma_c", "Pa");
+  expect_bad<Law>([](P& p) { p.mu = 1e300; }, "mu", "-");
+  expect_bad<Law>([](P& p) { p.g_install = 1e300; }, "g_install", "m");
+}
+
+TEST_CASE("check_kinematics: zero radii and out-of-range motion are refused by name") {
+  auto k = fjt::kin<3>();
+  k.mass = 1e-6;
+  CHECK_NOTHROW(check_kinematics(k));
+  auto bad = [&](const std::function<void(contact_kinematics<3>&)>& edit, const std::string& name,
+                 const std::string& unit) {
+    auto x = k;
+    edit(x);
+    expect_error([&] { check_kinematics(x); }, name, unit);
+  };
+  bad([](auto& x) { x.radius = 0.0; }, "kinematics.radius", "m");
+  bad([](auto& x) { x.length = 0.0; }, "kinematics.length", "m");
+  bad([](auto& x) { x.gap = 1e300; }, "kinematics.gap", "m");
+  bad([](auto& x) { x.dt = 1e300; }, "kinematics.dt", "s");
+  bad([](auto& x) { x.velocity[1] = 1e300; }, "kinematics.velocity", "m/s");
+  bad([](auto& x) { x.dt = 1.0; x.velocity[1] = 1e4; }, "kinematics.velocity", "m (|v| dt)");
+  bad([](auto& x) { x.spin2[2] = 1e300; }, "kinematics.spin", "rad/s");
+  bad([](auto& x) { x.normal *= 2.0; }, "kinematics.normal", "-");
+  bad([](auto& x) { x.kappa = -1.0; }, "kinematics.kappa", "-");
+  bad([](auto& x) { x.branch1[0] = std::numeric_limits<double>::quiet_NaN(); }, "kinematics.branch1", "m");
+  // Within the bounds the law is finite even at their ends (tests/fuzz covers the inside).
+  auto p = fjt::params<law3>();
+  p.emod = bounds::modulus_max;
+  p.kratio = bounds::ratio_min;
+  p.validate();
+  auto e = k;
+  e.radius = bounds::length_max;
+  e.length = bounds::length_min;
+  e.gap = -bounds::length_max;
+  check_kinematics(e);
+  CHECK(fjt::all_finite(law3::evaluate(p, law3::initial(p, e), e)));
 }

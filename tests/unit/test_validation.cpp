@@ -82,3 +82,61 @@ TEST_CASE("Linear Model parameters") {
   // The nested RPT parameters are validated too.
   expect_error([&] { auto x = good_lm(); x.rpt.alpha = -1; x.validate(); }, "rpt.alpha", "-1", "m/s");
 }
+
+TEST_CASE("bounds: values validate() used to accept that gave inf or NaN are refused") {
+  // A stiffness ratio of 1e-310 made ks = kn/kratio infinite; a huge stiffness, friction or
+  // damping overflowed the force or the energy.
+  expect_error([&] { auto x = good_lm(); x.emod = 1e9; x.kratio = 1e-310; x.validate(); }, "kratio", "1e-310", "-");
+  expect_error([&] { auto x = good_lm(); x.emod = 1e9; x.kratio = 1e300; x.validate(); }, "kratio", "1e+300", "-");
+  expect_error([&] { auto x = good_lm(); x.emod = 1e300; x.kratio = 2; x.validate(); }, "emod", "1e+300", "Pa");
+  expect_error([&] { auto x = good_lm(); x.kn = 1e-320; x.validate(); }, "kn", "9.999888672e-321", "N/m");
+  expect_error([&] { auto x = good_lm(); x.ks = 1e300; x.validate(); }, "ks", "1e+300", "N/m");
+  expect_error([&] { auto x = good_lm(); x.mu = 1e300; x.validate(); }, "mu", "1e+300", "-");
+  expect_error([&] { auto x = good_lm(); x.gr = 1e300; x.validate(); }, "gr", "1e+300", "m");
+  expect_error([&] { auto x = good_lm(); x.beta_n = 1e200; x.validate(); }, "beta_n", "1e+200", "-");
+  expect_error([&] { auto x = good_lm(); x.rpt.alpha = 1e300; x.validate(); }, "rpt.alpha", "1e+300", "m/s");
+  expect_error([&] { auto x = good_lm(); x.rpt.fn_min = 1e300; x.validate(); }, "rpt.fn_min", "1e+300", "N");
+  // The ends of the ranges are valid.
+  auto lo = good_lm();
+  lo.emod = bounds::modulus_max;
+  lo.kratio = bounds::ratio_min;
+  CHECK_NOTHROW(lo.validate());
+}
+
+TEST_CASE("Eyring parameters: a derived value out of range names its real cause") {
+  const auto e = presets::slate_eyring();
+  // A very high temperature overflows alpha's prefactor: the flow unit (and T) are named,
+  // not the activation energy.
+  try {
+    auto x = e;
+    x.temperature = 1e306;
+    x.validate();
+    FAIL("no throw");
+  } catch (const parameter_error& err) {
+    CHECK(err.name() == "flow_unit_length");
+    CHECK(std::string(err.what()).find("temperature = 1e+306 K") != std::string::npos);
+  }
+  // A cold contact underflows alpha: dF/(R T) is named with both values.
+  try {
+    auto x = e;
+    x.temperature = 1.0;
+    x.validate();
+    FAIL("no throw");
+  } catch (const parameter_error& err) {
+    CHECK(err.name() == "activation_energy");
+    CHECK(std::string(err.what()).find("with temperature = 1 K") != std::string::npos);
+    CHECK(std::string(err.what()).find("dF/(R T) = 12027") != std::string::npos);
+  }
+  // A tiny flow unit underflows alpha although dF/(R T) is fine.
+  try {
+    auto x = e;
+    x.flow_unit_length = 1e-320;
+    x.validate();
+    FAIL("no throw");
+  } catch (const parameter_error& err) {
+    CHECK(err.name() == "flow_unit_length");
+    CHECK(std::string(err.what()).find("alpha = 0 m/s") != std::string::npos);
+  }
+  // beta out of range is put on the bonds per newton.
+  expect_error([&] { auto x = e; x.bonds_per_newton = 1e-320; x.validate(); }, "bonds_per_newton", "9.999888672e-321", "1/N");
+}

@@ -8,6 +8,7 @@
 // distributions and passes the values in flat_joint_install; the law draws nothing.
 #pragma once
 
+#include "rptdem/core/bounds.hpp"
 #include "rptdem/core/parameter_error.hpp"
 #include "rptdem/core/vec.hpp"
 
@@ -73,26 +74,37 @@ struct flat_joint_params_base {
   /// Filled by validate(), which stays const: the values are a function of the fields.
   mutable derived_values derived{};
 
+  /// Every value within rptdem::bounds (core/bounds.hpp), so that evaluate() is finite for
+  /// kinematics within them (docs/flat_joint.md, "Bounds").
   void validate_base() const {
+    using namespace bounds;
     if (emod != 0.0) {
       check::positive("emod", emod, "Pa");
-      check::positive("kratio", kratio, "-");
+      check::in_range("emod", emod, "Pa", modulus_min, modulus_max);
+      check::in_range("kratio", kratio, "-", ratio_min, ratio_max);
     } else {
       check::positive("kn", kn, "Pa/m");
+      check::in_range("kn", kn, "Pa/m", area_stiffness_min, area_stiffness_max);
       check::positive("ks", ks, "Pa/m");
+      check::in_range("ks", ks, "Pa/m", area_stiffness_min, area_stiffness_max);
     }
     check::non_negative("radius", radius, "m");
-    if (radius == 0.0) check::positive("rmul", rmul, "-");
-    check::non_negative("sigma_c", sigma_c, "Pa");
-    check::non_negative("coh", coh, "Pa");
+    if (radius == 0.0) {
+      check::positive("rmul", rmul, "-");
+      check::in_range("rmul", rmul, "-", ratio_min, ratio_max);
+    } else {
+      check::in_range("radius", radius, "m", length_min, length_max);
+    }
+    check::in_range("sigma_c", sigma_c, "Pa", 0.0, stress_max);
+    check::in_range("coh", coh, "Pa", 0.0, stress_max);
     check::finite("phi_deg", phi_deg, "deg");
     if (!(phi_deg >= 0.0 && phi_deg < 90.0))
       throw parameter_error("phi_deg", phi_deg, "deg", "must lie in [0, 90)");
-    check::non_negative("mu", mu, "-");
-    check::non_negative("coh_res", coh_res, "Pa");
+    check::in_range("mu", mu, "-", 0.0, coefficient_max);
+    check::in_range("coh_res", coh_res, "Pa", 0.0, stress_max);
     check::enumerator("res_mode", res_mode, fj_residual_count);
-    check::non_negative("g_open", g_open, "m");
-    check::non_negative("g_install", g_install, "m");
+    check::in_range("g_open", g_open, "m", 0.0, length_max);
+    check::in_range("g_install", g_install, "m", 0.0, length_max);
     if (quad_points < 0 || quad_points > fj_max_quad_points)
       throw parameter_error("quad_points", quad_points, "-", "must lie in [0, 32]");
     check::enumerator("scope", scope, rpt_scope_count);
@@ -124,11 +136,13 @@ struct flat_joint_install {
   vec<Dim> init_force = vec<Dim>::Zero();
 
   void validate() const {
+    using namespace bounds;
     check::enumerator("install.type", type, fj_interface_count);
-    check::non_negative("install.sigma_c", sigma_c, "Pa");
-    check::non_negative("install.coh", coh, "Pa");
-    check::non_negative("install.g_open", g_open, "m");
-    for (int d = 0; d < Dim; ++d) check::finite("install.init_force", init_force[d], "N");
+    check::in_range("install.sigma_c", sigma_c, "Pa", 0.0, stress_max);
+    check::in_range("install.coh", coh, "Pa", 0.0, stress_max);
+    check::in_range("install.g_open", g_open, "m", 0.0, length_max);
+    for (int d = 0; d < Dim; ++d)
+      check::in_range("install.init_force", init_force[d], "N", -force_max, force_max);
   }
 };
 

@@ -12,6 +12,7 @@
 // The law is stateless: evaluate() is pure and returns force, moments, next state, events.
 #pragma once
 
+#include "rptdem/core/bounds.hpp"
 #include "rptdem/core/energy.hpp"
 #include "rptdem/core/events.hpp"
 #include "rptdem/core/host_contract.hpp"
@@ -43,19 +44,25 @@ struct linear_params_base {
   double beta_s = 0.0;  ///< shear critical damping ratio [-]
   dashpot_mode dp_mode = dashpot_mode::full;
 
+  /// Every value within rptdem::bounds (core/bounds.hpp), so that evaluate() is finite for
+  /// kinematics within them (docs/linear_model.md, "Bounds").
   void validate_base() const {
+    using namespace bounds;
     if (emod != 0.0) {
       check::positive("emod", emod, "Pa");
-      check::positive("kratio", kratio, "-");
+      check::in_range("emod", emod, "Pa", modulus_min, modulus_max);
+      check::in_range("kratio", kratio, "-", ratio_min, ratio_max);
     } else {
       check::positive("kn", kn, "N/m");
+      check::in_range("kn", kn, "N/m", stiffness_min, stiffness_max);
       check::positive("ks", ks, "N/m");
+      check::in_range("ks", ks, "N/m", stiffness_min, stiffness_max);
     }
-    check::non_negative("mu", mu, "-");
-    check::finite("gr", gr, "m");
+    check::in_range("mu", mu, "-", 0.0, coefficient_max);
+    check::in_range("gr", gr, "m", -length_max, length_max);
     check::enumerator("mode", mode, 2);
-    check::non_negative("beta_n", beta_n, "-");
-    check::non_negative("beta_s", beta_s, "-");
+    check::in_range("beta_n", beta_n, "-", 0.0, coefficient_max);
+    check::in_range("beta_s", beta_s, "-", 0.0, coefficient_max);
     check::enumerator("dp_mode", dp_mode, 4);
   }
 };

@@ -8,6 +8,9 @@
 #include "rptdem/core/parameter_error.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <string>
 
 namespace rptdem {
 
@@ -34,16 +37,40 @@ struct eyring_params {
     return flow_unit_length / (2.0 * constants::boltzmann * temperature * bonds_per_newton);
   }
 
+  /// Each value positive and finite, and alpha, beta within the double range; an error
+  /// names the parameter that puts a derived value out of range, with the others it used.
   void validate() const {
     check::positive("activation_energy", activation_energy, "J/mol");
     check::positive("temperature", temperature, "K");
     check::positive("flow_unit_length", flow_unit_length, "m");
     check::positive("bonds_per_newton", bonds_per_newton, "1/N");
-    // alpha underflows to zero for dF/RT > ~745: creep would silently vanish.
+    // alpha = prefactor exp(-x): a large x (cold, or a high barrier) underflows it to zero,
+    // and creep would silently vanish; the prefactor itself can leave the range too.
+    const double x = activation_energy / (constants::gas * temperature);
+    if (!(x < 700.0))
+      throw parameter_error("activation_energy", activation_energy, "J/mol",
+                            "with temperature = " + text(temperature) +
+                                " K gives dF/(R T) = " + text(x) +
+                                ": must be < 700 (alpha underflows to 0)");
     const double a = alpha();
     if (!(a > 0.0) || !std::isfinite(a))
-      throw parameter_error("activation_energy", activation_energy, "J/mol",
-                            "gives alpha outside the double range (dF/(R T) must be < 700)");
+      throw parameter_error("flow_unit_length", flow_unit_length, "m",
+                            "with temperature = " + text(temperature) + " K and dF/(R T) = " +
+                                text(x) + " gives alpha = " + text(a) +
+                                " m/s, outside the double range");
+    const double b = beta();
+    if (!(b > 0.0) || !std::isfinite(b))
+      throw parameter_error("bonds_per_newton", bonds_per_newton, "1/N",
+                            "with flow_unit_length = " + text(flow_unit_length) +
+                                " m and temperature = " + text(temperature) +
+                                " K gives beta = " + text(b) + ", outside the double range");
+  }
+
+ private:
+  static std::string text(double v) {
+    std::ostringstream os;
+    os << std::setprecision(6) << v;
+    return os.str();
   }
 };
 

@@ -1,6 +1,7 @@
 // rptdem/kinetics/rpt_params.hpp: the run-time parameters of RPT at a frictional unit.
 #pragma once
 
+#include "rptdem/core/bounds.hpp"
 #include "rptdem/core/parameter_error.hpp"
 #include "rptdem/kinetics/eyring.hpp"
 
@@ -28,12 +29,15 @@ struct rpt_params {
   double exp_cutoff() const { return m_cut < 0.0 ? 3.0 / beta : m_cut; }
 
   void validate() const {
+    using namespace bounds;
     check::positive("rpt.alpha", alpha, "m/s");
+    check::in_range("rpt.alpha", alpha, "m/s", 0.0, rate_max);
     check::positive("rpt.beta", beta, "-");
+    check::in_range("rpt.beta", beta, "-", 0.0, sensitivity_max);
     check::enumerator("rpt.variant", variant, coupling_count);
-    check::non_negative("rpt.fn_min", fn_min, "N");
+    check::in_range("rpt.fn_min", fn_min, "N", 0.0, force_max);
     check::finite("rpt.m_cut", m_cut, "-");
-    check::non_negative("rpt.mu_floor", mu_floor, "-");
+    check::in_range("rpt.mu_floor", mu_floor, "-", 0.0, coefficient_max);
   }
 };
 
