@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds everything (RelWithDebInfo) with warnings as errors (RPTDEM_WERROR, off by default
 # for users), runs the whole test suite with ctest, then builds and runs the unit,
-# conformance, I/O and tool tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# conformance, I/O and tool tests and the fuzz test of every law again under
+# AddressSanitizer + UndefinedBehaviorSanitizer.
 # The LAMMPS adapter (examples/lammps) is built and tested too: its packages are installed
 # and its CMake option is on here (it is off by default for users).
 # Build trees: build/ and build-sanitize/ (override with RPTDEM_BUILD_DIR).
@@ -16,11 +17,11 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRPTDEM_NATIVE=ON \
 cmake --build "$build" -j "$jobs"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
 
-# Second pass: unit tests under ASan + UBSan (any report aborts the run).
+# Second pass: unit tests and the law fuzz test under ASan + UBSan (any report aborts the run).
 san="$build-sanitize"
 cmake -S . -B "$san" -DCMAKE_BUILD_TYPE=Debug -DRPTDEM_SANITIZE=ON -DRPTDEM_WERROR=ON \
   -DRPTDEM_BUILD_BENCHMARKS=OFF -DRPTDEM_BUILD_EXAMPLES=ON > /dev/null
-targets=(rptdem_unit_tests)
+targets=(rptdem_unit_tests rptdem_fuzz_tests)
 available=$(cmake --build "$san" --target help)  # not piped into grep -q: SIGPIPE + pipefail
 for t in rptdem_conformance_tests rptdem_engine_io_tests rptdem_tools_tests; do
   if grep -qx "\.\.\. $t" <<< "$available"; then targets+=("$t"); fi

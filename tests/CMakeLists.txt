@@ -18,6 +18,14 @@ target_link_libraries(rptdem_conformance_tests PRIVATE rptdem::rptdem doctest::d
                       rptdem_project_options)
 add_test(NAME conformance COMMAND rptdem_conformance_tests)
 
+# The fuzz test of every law: random valid parameters and kinematics, results finite, no
+# tension, the Coulomb bound (a few seconds; scripts/fuzz_laws.sh runs a long one).
+file(GLOB RPTDEM_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
+add_executable(rptdem_fuzz_tests ${RPTDEM_FUZZ_SOURCES})
+target_link_libraries(rptdem_fuzz_tests PRIVATE rptdem::rptdem doctest::doctest
+                      rptdem_project_options)
+add_test(NAME fuzz COMMAND rptdem_fuzz_tests)
+
 # Engine tests, once the example engine exists.
 file(GLOB RPTDEM_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
 if(RPTDEM_ENGINE_TEST_SOURCES AND TARGET rptdem_engine)
