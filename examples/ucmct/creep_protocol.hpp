@@ -18,6 +18,7 @@
 #include "engine/rate_watch.hpp"
 #include "engine/servo_watch.hpp"
 
+#include "io/errors.hpp"
 #include "io/files.hpp"
 
 #include <algorithm>
@@ -81,8 +82,14 @@ inline void add_creep_stages(rptdem::engine::protocol<sim_t>& pr, const settings
     l.name = "load " + of;
     const double tenths = std::fabs(tgt - prev_target) / (0.1 * peak);
     prev_target = tgt;
-    l.steps = static_cast<std::uint64_t>(
-        std::ceil(static_cast<double>(k.ramp_steps) * std::max(1.0, tenths)));
+    const double steps = std::ceil(static_cast<double>(k.ramp_steps) * std::max(1.0, tenths));
+    if (!(steps <= 1e12))  // a count, not a run of weeks; the cast of a larger one is undefined
+      throw rptdem::io::config_error(
+          "creep.ramp_steps", "config",
+          "rptdem_ucmct: load step " + of + " would take " + rptdem::io::format_double(steps) +
+              " steps (creep.ramp_steps per 0.1 sigma_peak, sigma_peak " +
+              rptdem::io::format_double(peak) + " Pa): lower creep.ramp_steps or the step");
+    l.steps = static_cast<std::uint64_t>(steps);
     engine::axis_setting top{c.box.group[face_top], 1};
     top.target = tgt;
     top.ramp_fraction = 0.8;  // then hold the target for the last fifth of the load step

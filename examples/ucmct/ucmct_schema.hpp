@@ -8,6 +8,8 @@
 #include "engine/driver_config.hpp"
 #include "io/config.hpp"
 
+#include <string>
+
 namespace ucmct {
 
 /// The RPT time scale kappa = dt_RPT / dt_DEM of each phase (theory §1.6.5), one key each in
@@ -18,7 +20,8 @@ inline void declare_kappa_keys(rptdem::io::schema& s) {
   s.real("kappa.short_term", 1.0, "-", "kappa of the short-term test (at 1 it lasts under a second of lab time)", positive());
   s.real("kappa.ramp", 100.0, "-", "kappa of the load steps (a 0.1 sigma_peak load step lasts creep.ramp_steps x kappa.ramp x dt x host.lab_map of lab time)", positive());
   s.real("kappa.hold_max", 1e8, "-", "upper bound of the adaptive kappa of the creep holds (the quasi-static limits creep.adapt_ru and creep.adapt_servo_tol set it below)", positive());
-  s.real("kappa.hold_min", 100.0, "-", "lower bound of the adaptive kappa of the creep holds (taken as at most kappa.hold_max; equal: no adaptation)", positive());
+  s.real("kappa.hold_min", 100.0, "-", "lower bound of the adaptive kappa of the creep holds (at most kappa.hold_max; equal: no adaptation)", positive());
+  s.rule(rptdem::io::rules::at_most("kappa.hold_min", "kappa.hold_max"));
   s.retire("host.kappa", "kappa.hold_max");
   s.retire("sample.kappa", "kappa.genesis");
   s.retire("short.kappa", "kappa.short_term");
@@ -77,21 +80,27 @@ inline rptdem::io::schema make_schema() {
   s.real("short.platen_velocity", 0.25, "m/s", "top platen velocity of the short-term test while it is elastic (until short.slow_after_broken)", positive());
   s.real("short.slow_after_broken", 0.01, "-", "share of the installed bonds broken before the platen slows to short.v_slow (0: at the first)", in_range(0.0, 1.0));
   s.real("short.v_slow", 0.05, "m/s", "top platen velocity once short.slow_after_broken of the bonds are broken (quasi-static near the peak; docs/ucmct.md)", positive());
-  s.real("short.confinement", 1e5, "Pa", "lateral servo stress (near-free faces)", non_negative());
+  s.real("short.confinement", 1e5, "Pa", "lateral servo stress (near-free faces)", in_range(0.0, 1e12));
   s.real("short.post_peak_drop", 0.15, "-", "end the test when stress falls this share below the peak", in_range(0.01, 0.99));
   s.real("short.max_strain", 0.02, "-", "end the test at this axial strain", positive());
   s.real("short.fit_lo", 0.1, "-", "lower bound of the modulus fit, share of sigma_peak", in_range(0.0, 1.0));
   s.real("short.fit_hi", 0.5, "-", "upper bound of the modulus fit, share of sigma_peak", in_range(0.0, 1.0));
+  s.rule(rptdem::io::rules::less("short.fit_lo", "short.fit_hi"));
   s.integer("short.record_every", 100, "-", "history row interval of the short-term test [steps]", positive());
   // Creep stages (theory §5.6).
-  s.real_array("creep.ratios", {0.5, 0.6, 0.7, 0.8, 0.9}, "-", "stage stress / sigma_peak", positive());
+  s.real_array("creep.ratios", {0.5, 0.6, 0.7, 0.8, 0.9}, "-", "stage stress / sigma_peak (at least one stage; each in (0, 2])", all_of({non_empty(), positive_at_most(2.0)}));
   s.real("creep.stage_lab_h", 24.0, "h", "lab duration of each stage", positive());
-  s.integer("creep.last_stage_extend", 1, "-", "lab duration factor of the last stage (1 = same as others)", positive());
-  s.integer("creep.ramp_steps", 4000, "-", "steps of a load step per 0.1 sigma_peak of load increment (constant loading rate; at least this many)", positive());
+  s.integer("creep.last_stage_extend", 1, "-", "lab duration factor of the last stage (1 = same as others)", in_range(1, 1000));
+  s.integer("creep.ramp_steps", 4000, "-", "steps of a load step per 0.1 sigma_peak of load increment (constant loading rate; at least this many)", in_range(1, 1e9));
   s.real("creep.servo_v_max", 2.0, "m/s", "platen servo speed limit", positive());
-  s.real("creep.confinement", 1e5, "Pa", "lateral servo stress during creep", non_negative());
+  s.real("creep.confinement", 1e5, "Pa", "lateral servo stress during creep", in_range(0.0, 1e12));
   s.real("creep.peak_override", 0.0, "Pa", "> 0: sigma_peak used when short.run is false", non_negative());
   s.real("creep.peak_strain_override", 0.003, "-", "peak strain used when short.run is false", positive());
+  s.rule({{"short.run", "creep.peak_override"}, [](const rptdem::io::config& c) {
+            return c.get<bool>("short.run") || c.get<double>("creep.peak_override") > 0.0
+                       ? std::string()
+                       : std::string("creep.peak_override must be > 0 when short.run = false");
+          }});
   declare_hold_keys(s);
   declare_failure_keys(s);
   declare_hold_start_keys(s);
@@ -101,7 +110,7 @@ inline rptdem::io::schema make_schema() {
   s.integer("checkpoint.stop_after", 0, "-", "testing aid: exit with code 3 right after writing this many checkpoints in this process (0 = never)", non_negative());
   // Output.
   s.integer("output.record_every", 20, "-", "history row interval of the creep stages [steps]", positive());
-  s.integer("output.threads_hint", 2, "-", "threads when --threads is not given (results do not depend on it; 1 is faster on a machine busy with other work)", positive());
+  s.integer("output.threads_hint", 2, "-", "threads when --threads is not given (results do not depend on it; 1 is faster on a machine busy with other work)", in_range(1, 4096));
   return s;
 }
 

@@ -297,3 +297,63 @@ TEST_CASE("config: schema declaration mistakes are caught") {
   CHECK(d.find("array of double") != std::string::npos);
   CHECK(d.find("quick") != std::string::npos);
 }
+
+TEST_CASE("config: a rule over several keys names each with its value and origin") {
+  schema s = demo_schema();
+  s.rule(rules::less("sample.width", "sample.height"));
+  s.rule(rules::sum_at_most({"loading.rate", "dt_factor"}, 2.0));
+  CHECK_NOTHROW(config::resolve(s, {}));
+  const auto e = catch_config_error(
+      [&] { config::resolve(s, {.overrides = {"sample.width=0.2"}}); });
+  CHECK(e.key() == "sample.width");
+  message_has(e, {"'sample.width' = 0.2 [m] (from --set sample.width=0.2)",
+                  "'sample.height' = 0.1 [m] (from default)",
+                  "sample.width must be < sample.height"});
+  const auto f = catch_config_error(
+      [&] { config::resolve(s, {.overrides = {"loading.rate=1.5"}}); });
+  message_has(f, {"'loading.rate' = 1.5", "'dt_factor' = 0.8", "their sum must be <= 2"});
+  // A rule may only read declared keys, and needs a check.
+  CHECK_THROWS_AS(s.rule(rules::at_most("sample.width", "no.such")), std::invalid_argument);
+  CHECK_THROWS_AS(s.rule({{"sample.width"}, {}}), std::invalid_argument);
+}
+
+TEST_CASE("config: checks combine, and positive_at_most bounds an array") {
+  schema s;
+  s.real_array("r", {0.5}, "-", "ratios", checks::all_of({checks::non_empty(),
+                                                            checks::positive_at_most(2.0)}));
+  config c(s);
+  CHECK_NOTHROW(c.apply_override("r=[2.0, 0.1]"));
+  message_has(catch_config_error([&] { c.apply_override("r=[]"); }), {"must not be empty"});
+  message_has(catch_config_error([&] { c.apply_override("r=[0.5, 3]"); }),
+              {"every element must lie in (0, 2]"});
+  message_has(catch_config_error([&] { c.apply_override("r=[0]"); }),
+              {"every element must lie in (0, 2]"});
+}
+
+TEST_CASE("config: configurations are compared by value, not by text or origin") {
+  scratch_dir d;
+  const schema s = demo_schema();
+  const config a = config::resolve(s, {.preset = "quick", .overrides = {"run.seed=3"}});
+  // The same values from other sources: a file written from a, with comments and origins.
+  spit(d / "same.toml", "# a comment\n" + a.to_toml());
+  config b(s);
+  b.apply_file(d / "same.toml");
+  CHECK(config_difference(a, b).empty());
+  CHECK(a.to_toml() != b.to_toml());  // the text differs (origins), the values do not
+  CHECK_NOTHROW(check_checkpoint_config(d / "x.ckpt", a.to_toml(), b));
+  b.apply_override("sample.width=0.021");
+  const std::string diff = config_difference(a, b);
+  CHECK(diff.find("key 'sample.width' is 0.02 [m] there and 0.021 [m] here") == 0);
+  CHECK(config_difference(a, b, {"sample."}).empty());
+  try {
+    check_checkpoint_config(d / "x.ckpt", a.to_toml(), b, {});
+    FAIL("no throw");
+  } catch (const checkpoint_error& e) {
+    message_has(e, {"x.ckpt", "another configuration", "sample.width"});
+  }
+  // -0 and 0 differ bit for bit; a restart must reproduce the run exactly.
+  config z(s), m(s);
+  z.apply_override("loading.rate=0.0");
+  m.apply_override("loading.rate=-0.0");
+  CHECK(!config_difference(z, m).empty());
+}

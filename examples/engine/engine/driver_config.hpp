@@ -10,11 +10,14 @@
 #include "engine/material.hpp"
 #include "io/config.hpp"
 
+#include "rptdem/core/bounds.hpp"
 #include "rptdem/kinetics/presets.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <tuple>
+#include <vector>
 
 namespace rptdem::engine {
 
@@ -32,34 +35,90 @@ struct bound_key_defaults {
   std::string lab_map_doc = "calibrated t_lab / t_RPT";
 };
 
+/// Default of sample.max_grains: far above the cases' samples (the UCMCT's default has about
+/// 12,000 grains), far below what would exhaust memory or run for weeks [-].
+inline constexpr std::int64_t default_max_grains = 1000000;
+
+/// Whether the driver's samples are 3D (its run.dim key, if it has one; else 2D).
+inline bool three_d(const io::config& c) {
+  return c.keys().find("run.dim") && c.get<int>("run.dim") == 3;
+}
+
+/// The grain count genesis_from(c, size) would place, before rounding [-].
+inline double estimated_grains(const io::config& c) {
+  const bool three = three_d(c);
+  genesis_spec<3> g;
+  g.r_min = c.get<double>("sample.r_min");
+  g.r_max = c.get<double>("sample.r_max");
+  g.porosity = c.get<double>("sample.porosity");
+  g.size = {c.get<double>("sample.width"), c.get<double>("sample.height"),
+            three ? c.get<double>("sample.depth") : 1.0};
+  if (three) return grain_estimate(g);
+  genesis_spec<2> g2;
+  g2.r_min = g.r_min;
+  g2.r_max = g.r_max;
+  g2.porosity = g.porosity;
+  g2.size = {g.size[0], g.size[1]};
+  return grain_estimate(g2);
+}
+
+/// The sample.* rules: r_min <= r_max, and a sample of at most sample.max_grains grains
+/// (the estimate is named in the error, so that a unit slip in a size or radius shows).
+/// Reads sample.width, sample.height (and sample.depth with run.dim = 3), which the driver
+/// declares.
+inline void declare_sample_rules(io::schema& s) {
+  s.rule(io::rules::at_most("sample.r_min", "sample.r_max"));
+  // The rule names sample.max_grains; the message gives the keys the estimate comes from.
+  s.rule({{"sample.max_grains"}, [](const io::config& c) {
+            const double n = estimated_grains(c);
+            const auto max = c.get<std::int64_t>("sample.max_grains");
+            if (n <= static_cast<double>(max)) return std::string();
+            const bool three = three_d(c);
+            const auto v = [&c](const char* k) { return io::format_double(c.get<double>(k)); };
+            return "the sample would hold about " + io::format_double(std::round(n)) +
+                   " grains (sample.width x sample.height" + (three ? " x sample.depth" : "") +
+                   " = " + v("sample.width") + " x " + v("sample.height") +
+                   (three ? " x " + v("sample.depth") : std::string()) +
+                   " m, radii sample.r_min .. sample.r_max = " + v("sample.r_min") + " .. " +
+                   v("sample.r_max") + " m, porosity " + v("sample.porosity") +
+                   "); raise sample.max_grains to run it anyway";
+          }});
+}
+
 /// Declares the keys that configure_from, genesis_from and install_from read: sample.r_min
-/// .. sample.settle_max, lm.*, wall.mu, fj.*, hybrid.*, rpt.material, host.*. The sample size
-/// and the driver's own keys are the driver's to declare.
+/// .. sample.max_grains, lm.*, wall.mu, fj.*, hybrid.*, rpt.material, host.*, and their
+/// rules. The sample size and the driver's own keys are the driver's to declare, before.
 inline void declare_bound_keys(io::schema& s, const bound_key_defaults& d) {
   using namespace io::checks;
+  // The laws' bounds (rptdem/core/bounds.hpp), so that the error names the key.
+  const auto modulus = in_range(bounds::modulus_min, bounds::modulus_max);
+  const auto ratio = in_range(bounds::ratio_min, bounds::ratio_max);
+  const auto coefficient = in_range(0.0, bounds::coefficient_max);
+  const auto stress = in_range(0.0, bounds::stress_max);
   // Specimen and genesis (theory §6(a), 5.6 step 1).
-  s.real("sample.r_min", 2.5e-4, "m", "smallest grain radius", positive());
-  s.real("sample.r_max", 4.15e-4, "m", "largest grain radius", positive());
+  s.real("sample.r_min", 2.5e-4, "m", "smallest grain radius", in_range(bounds::length_min, bounds::length_max));
+  s.real("sample.r_max", 4.15e-4, "m", "largest grain radius", in_range(bounds::length_min, bounds::length_max));
   s.real("sample.porosity", 0.16, "-", "target porosity of the radius expansion", in_range(0.05, 0.9));
   s.real("sample.density", 2750.0, "kg/m^3", "grain density", positive());
   s.integer("sample.seed", 1, "-", "seed of the grain placement", non_negative());
   s.real("sample.sigma0", 1e5, "Pa", "isotropic stress of equilibration before installation", positive());
   s.integer("sample.grow_steps", d.grow_steps, "-", "steps of the radius expansion", positive());
   s.integer("sample.settle_max", d.settle_max, "-", "step limit of each genesis equilibration", positive());
+  s.integer("sample.max_grains", default_max_grains, "-", "largest grain count genesis may place (the estimate from the size, radii and porosity is checked before anything runs)", positive());
   // Contact laws (theory §2, 3, 4).
-  s.real("lm.emod", d.lm_emod, "Pa", "LM effective modulus E*", positive());
-  s.real("lm.kratio", 2.0, "-", "LM stiffness ratio kn/ks", positive());
-  s.real("lm.mu", 0.6, "-", "LM Coulomb friction coefficient", non_negative());
-  s.real("wall.mu", 0.0, "-", "ball-wall (platen, side wall) friction coefficient", non_negative());
-  s.real("fj.emod", d.fj_emod, "Pa", "FJ effective modulus E*", positive());
-  s.real("fj.kratio", 2.0, "-", "FJ stiffness ratio", positive());
-  s.real("fj.sigma_c", d.sigma_c, "Pa", "FJ mean tensile strength", non_negative());
-  s.real("fj.sigma_c_sd", d.sigma_c_sd, "Pa", "FJ tensile strength standard deviation", non_negative());
-  s.real("fj.coh", d.coh, "Pa", "FJ mean cohesion", non_negative());
-  s.real("fj.coh_sd", d.coh_sd, "Pa", "FJ cohesion standard deviation", non_negative());
+  s.real("lm.emod", d.lm_emod, "Pa", "LM effective modulus E*", modulus);
+  s.real("lm.kratio", 2.0, "-", "LM stiffness ratio kn/ks", ratio);
+  s.real("lm.mu", 0.6, "-", "LM Coulomb friction coefficient", coefficient);
+  s.real("wall.mu", 0.0, "-", "ball-wall (platen, side wall) friction coefficient", coefficient);
+  s.real("fj.emod", d.fj_emod, "Pa", "FJ effective modulus E*", modulus);
+  s.real("fj.kratio", 2.0, "-", "FJ stiffness ratio", ratio);
+  s.real("fj.sigma_c", d.sigma_c, "Pa", "FJ mean tensile strength", stress);
+  s.real("fj.sigma_c_sd", d.sigma_c_sd, "Pa", "FJ tensile strength standard deviation", stress);
+  s.real("fj.coh", d.coh, "Pa", "FJ mean cohesion", stress);
+  s.real("fj.coh_sd", d.coh_sd, "Pa", "FJ cohesion standard deviation", stress);
   s.real("fj.phi_deg", 30.0, "deg", "FJ local friction angle", in_range(0.0, 89.9));
-  s.real("fj.mu", 0.6, "-", "FJ friction coefficient of unbonded elements", non_negative());
-  s.real("fj.g_install", 5e-5, "m", "installation gap g_i", non_negative());
+  s.real("fj.mu", 0.6, "-", "FJ friction coefficient of unbonded elements", coefficient);
+  s.real("fj.g_install", 5e-5, "m", "installation gap g_i", in_range(0.0, bounds::length_max));
   s.real("hybrid.lm_fraction", 0.1, "-", "LM fraction r_LM of the installed contacts", in_range(0.0, 1.0));
   s.integer("hybrid.seed", 1, "-", "seed of the law assignment and strength draws", non_negative());
   s.real("hybrid.phi_bonded", 0.9, "-", "bonded share of the FJ interfaces", in_range(0.0, 1.0));
@@ -70,6 +129,8 @@ inline void declare_bound_keys(io::schema& s, const bound_key_defaults& d) {
   s.real("host.damping", 0.7, "-", "PFC local damping", in_range(0.0, 1.0));
   s.real("host.dt_safety", 0.8, "-", "time step safety factor", in_range(1e-3, 1.0));
   s.real("host.density_scale", 1.0, "-", "mass scaling for quasi-static runs", positive());
+  declare_sample_rules(s);
+  s.rule(io::rules::sum_at_most({"hybrid.phi_bonded", "hybrid.phi_gapped"}, 1.0));
 }
 
 /// Sets the LM, wall (the LM's, law 0) and flat-joint parameters and the host settings of s
@@ -110,6 +171,12 @@ genesis_spec<Dim> genesis_from(const io::config& c, const vec<Dim>& size) {
   return g;
 }
 
+/// Validates what genesis_from(c, size) and install_from(c) give and the laws and settings
+/// configure_from(s, c) set (throws parameter_error): a driver calls it before it writes
+/// anything, so that bad input never leaves a half-written output folder.
+template <class Sim>
+void validate_bound(const Sim& s, const io::config& c, const vec<Sim::dim>& size);
+
 /// The hybrid installation from the fj.* and hybrid.* keys.
 inline install_spec install_from(const io::config& c) {
   install_spec in;
@@ -121,6 +188,15 @@ inline install_spec install_from(const io::config& c) {
   in.sigma_c_sd = c.get<double>("fj.sigma_c_sd");
   in.coh_sd = c.get<double>("fj.coh_sd");
   return in;
+}
+
+template <class Sim>
+void validate_bound(const Sim& s, const io::config& c, const vec<Sim::dim>& size) {
+  genesis_from<Sim::dim>(c, size).validate();
+  install_from(c).validate();
+  s.settings.validate();
+  Sim::model::validate(s.params);
+  s.wall_params.validate();
 }
 
 }  // namespace rptdem::engine

@@ -19,7 +19,7 @@ inline io::schema driver_schema() {
   // kappa is the driver's clock, not a bound key: each driver names its own (theory §1.6.8).
   s.real("host.kappa", 1.0, "-", "RPT time scale dt_RPT/dt_DEM of every stage", positive());
   s.real("load.confinement", 1e5, "Pa", "lateral servo stress during loading", non_negative());
-  s.real_array("load.stress", {2e6, 4e6}, "Pa", "axial servo stress of each creep stage", positive());
+  s.real_array("load.stress", {2e6, 4e6}, "Pa", "axial servo stress of each creep stage (at least one)", all_of({non_empty(), positive()}));
   s.real("load.stage_lab_h", 0.0, "h", "lab duration of each stage (0: use load.stage_steps)", non_negative());
   s.integer("load.stage_steps", 20000, "-", "steps per stage when stage_lab_h = 0", positive());
   s.real("load.ramp_fraction", 0.1, "-", "share of a stage over which the stress is ramped", in_range(0.0, 1.0));

@@ -44,17 +44,22 @@ struct genesis_spec {
   }
 };
 
-/// Number of grains that fill the box at the target porosity:
+/// Number of grains that fill the box at the target porosity, unrounded (it may lie beyond
+/// every integer type: callers bound it before they convert it):
 /// N = (1 - n) V / E[grain volume] with R uniform in [a, b].
 template <int Dim>
-inline std::size_t grains_for(const genesis_spec<Dim>& g) {
+inline double grain_estimate(const genesis_spec<Dim>& g) {
   const double a = g.r_min, b = g.r_max;
   double v = 1.0;
   for (int d = 0; d < Dim; ++d) v *= g.size[d];
   double mean;
   if constexpr (Dim == 2) mean = pi * (a * a + a * b + b * b) / 3.0;  // pi E[R^2] x 1 m
   else mean = 4.0 / 3.0 * pi * (a + b) * (a * a + b * b) / 4.0;       // 4/3 pi E[R^3]
-  return static_cast<std::size_t>(std::llround((1.0 - g.porosity) * v / mean));
+  return (1.0 - g.porosity) * v / mean;
+}
+template <int Dim>
+inline std::size_t grains_for(const genesis_spec<Dim>& g) {
+  return static_cast<std::size_t>(std::llround(grain_estimate(g)));
 }
 
 struct genesis_report {

@@ -56,9 +56,28 @@ value_check finite();
 value_check positive();                              ///< > 0
 value_check non_negative();                          ///< >= 0
 value_check in_range(double lo, double hi);          ///< lo <= v <= hi
+value_check positive_at_most(double hi);              ///< 0 < v <= hi
 value_check one_of(std::vector<std::string> words);  ///< string keys: one of the words
 value_check non_empty();                             ///< strings and arrays: not empty
+value_check all_of(std::vector<value_check> checks);  ///< every one of them, first failure
 }  // namespace checks
+
+class config;
+
+/// A check over several keys whose values must agree (a lower bound below its upper bound,
+/// shares that sum to at most 1, a key that another one's value requires): `check` returns ""
+/// when they do, else the requirement they violate, which the error message quotes.
+struct key_rule {
+  std::vector<std::string> keys{};  ///< the keys it reads, named in the error
+  std::function<std::string(const config&)> check{};
+};
+
+/// Ready-made rules over numeric keys (double or int).
+namespace rules {
+key_rule less(std::string lo, std::string hi);     ///< lo < hi
+key_rule at_most(std::string lo, std::string hi);  ///< lo <= hi
+key_rule sum_at_most(std::vector<std::string> keys, double max);  ///< sum of keys <= max
+}  // namespace rules
 
 /// A declared key.
 struct key_spec {
@@ -101,6 +120,12 @@ class schema {
   /// The key a renamed key is now called; any other key as given.
   std::string_view current_name(std::string_view key) const;
 
+  /// Declares a rule over declared keys (std::invalid_argument for an undeclared one);
+  /// config::resolve checks every rule once all layers are applied.
+  schema& rule(key_rule r);
+  /// The declared rules, in declaration order.
+  const std::vector<key_rule>& rules() const noexcept { return rules_; }
+
   /// Registers a preset as TOML text (same syntax as a config file, without the
   /// `[preset.NAME]` header). The text is parsed and checked when the preset is applied.
   schema& add_preset(std::string name, std::string toml_text);
@@ -119,6 +144,7 @@ class schema {
 
  private:
   std::vector<key_spec> keys_;
+  std::vector<key_rule> rules_;
   std::map<std::string, std::string, std::less<>> presets_;
   std::map<std::string, std::string, std::less<>> replaced_;  ///< old key -> its replacement
   std::map<std::string, std::string, std::less<>> renamed_;   ///< old key -> new (get())
@@ -138,10 +164,26 @@ class config {
   /// Schema defaults only (each value's origin is "default").
   explicit config(schema s);
 
-  /// The whole precedence chain: defaults <- preset <- file <- overrides.
-  /// The preset is searched first in the file's `[preset.NAME]` table, then in the schema's
-  /// registered presets; an unknown preset name throws config_error listing the known ones.
+  /// The whole precedence chain: defaults <- preset <- file <- overrides, then the schema's
+  /// rules (check_rules). The preset is searched first in the file's `[preset.NAME]` table,
+  /// then in the schema's registered presets; an unknown preset name throws config_error
+  /// listing the known ones.
   static config resolve(const schema& s, const config_sources& sources);
+
+  /// Checks the schema's rules: the first one violated throws config_error naming every key
+  /// it reads, with its value and origin, e.g. "rptdem config: keys 'short.fit_lo' = 0.6
+  /// (from --set short.fit_lo=0.6) and 'short.fit_hi' = 0.5 (from default) are invalid:
+  /// short.fit_lo must be < short.fit_hi".
+  void check_rules() const;
+
+  /// The first key, in declaration order, whose value differs between this configuration
+  /// and `other` (same schema), skipping keys that start with one of `ignore` ("checkpoint."
+  /// skips a table); "" when they agree. Values are compared, not their text or origin.
+  std::string first_difference(const config& other,
+                               const std::vector<std::string>& ignore = {}) const;
+
+  /// The value of a key as TOML text with its unit, "1e-3 [m]", as error messages write it.
+  std::string describe_value(std::string_view key) const;
 
   /// Applies the preset `name`: from `file`'s `[preset.NAME]` table if `file` is given and has
   /// it, else from the schema's registered preset.
@@ -184,6 +226,21 @@ class config {
   schema schema_;
   std::map<std::string, entry, std::less<>> values_;
 };
+
+/// The first difference between a stored configuration (a checkpoint's, an output folder's
+/// config.toml) and this run's, as a sentence: "key 'fj.emod' is 5e10 [Pa] there and
+/// 5.2e10 [Pa] here (from --set fj.emod=5.2e10)"; "" when every value agrees but those of
+/// the keys starting with one of `ignore`. Values are compared bit for bit, not their text.
+std::string config_difference(const config& there, const config& here,
+                              const std::vector<std::string>& ignore = {});
+
+/// Compares the configuration a checkpoint stored (its config.toml text) with this run's by
+/// value (config_difference, skipping `ignore`); throws checkpoint_error "rptdem checkpoint
+/// 'FILE' was written with another configuration: key ..." on the first difference, and
+/// config_error if the stored text does not read under cfg's schema.
+void check_checkpoint_config(const std::filesystem::path& file, std::string_view stored_toml,
+                             const config& cfg,
+                             const std::vector<std::string>& ignore = {"checkpoint."});
 
 extern template double config::get<double>(std::string_view) const;
 extern template std::int64_t config::get<std::int64_t>(std::string_view) const;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -29,6 +30,21 @@ namespace {
 constexpr std::string_view reserved_table = "preset";
 
 value_type type_of(const value& v) { return static_cast<value_type>(v.index()); }
+
+// Equal values, bit for bit for doubles (NaN equals NaN, -0 differs from 0): what a run that
+// resumes from a checkpoint needs to reproduce the uninterrupted run.
+bool same_value(const value& a, const value& b) {
+  if (a.index() != b.index()) return false;
+  const auto same_bits = [](double x, double y) {
+    return std::memcmp(&x, &y, sizeof x) == 0;
+  };
+  if (const auto* x = std::get_if<double>(&a)) return same_bits(*x, std::get<double>(b));
+  if (const auto* x = std::get_if<std::vector<double>>(&a)) {
+    const auto& y = std::get<std::vector<double>>(b);
+    return x->size() == y.size() && std::equal(x->begin(), x->end(), y.begin(), same_bits);
+  }
+  return a == b;
+}
 
 // Other control characters as \uXXXX; "" leaves the character as it is.
 std::string toml_control_escape(unsigned char c) {
@@ -192,6 +208,10 @@ value_check in_range(double lo, double hi) {
   return numeric([lo, hi](double d) { return d >= lo && d <= hi; },
                  "must lie in [" + format_double(lo) + ", " + format_double(hi) + "]");
 }
+value_check positive_at_most(double hi) {
+  return numeric([hi](double d) { return d > 0 && d <= hi; },
+                 "must lie in (0, " + format_double(hi) + "]");
+}
 value_check one_of(std::vector<std::string> words) {
   return [words = std::move(words)](const value& v) {
     const auto* s = std::get_if<std::string>(&v);
@@ -209,7 +229,46 @@ value_check non_empty() {
     return std::string();
   };
 }
+value_check all_of(std::vector<value_check> list) {
+  return [list = std::move(list)](const value& v) {
+    for (const auto& c : list)
+      if (std::string why = c(v); !why.empty()) return why;
+    return std::string();
+  };
+}
 }  // namespace checks
+
+// ---------------------------------------------------------------- rules
+
+namespace rules {
+namespace {
+double number(const config& c, const std::string& key) {
+  const value& v = c.raw(key);
+  if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
+  return std::get<double>(v);
+}
+key_rule compare(std::string lo, std::string hi, bool strict) {
+  std::string why = lo + (strict ? " must be < " : " must be <= ") + hi;
+  return {{lo, hi}, [lo, hi, strict, why](const config& c) {
+            const double a = number(c, lo), b = number(c, hi);
+            return (strict ? a < b : a <= b) ? std::string() : why;
+          }};
+}
+}  // namespace
+
+key_rule less(std::string lo, std::string hi) { return compare(std::move(lo), std::move(hi), true); }
+key_rule at_most(std::string lo, std::string hi) {
+  return compare(std::move(lo), std::move(hi), false);
+}
+key_rule sum_at_most(std::vector<std::string> keys, double max) {
+  std::string why = "their sum must be <= " + format_double(max);
+  return {keys, [keys, max, why](const config& c) {
+            double sum = 0.0;
+            for (const auto& k : keys) sum += number(c, k);
+            return sum <= max ? std::string() : why;
+          }};
+}
+}  // namespace rules
 
 // ---------------------------------------------------------------- schema
 
@@ -301,6 +360,16 @@ std::string_view schema::current_name(std::string_view key) const {
   return it == renamed_.end() ? key : std::string_view(it->second);
 }
 
+schema& schema::rule(key_rule r) {
+  for (const auto& k : r.keys)
+    if (!find(current_name(k)))
+      throw std::invalid_argument("rptdem config schema: a rule reads undeclared key '" + k + "'");
+  if (r.keys.empty() || !r.check)
+    throw std::invalid_argument("rptdem config schema: a rule needs keys and a check");
+  rules_.push_back(std::move(r));
+  return *this;
+}
+
 schema& schema::add_preset(std::string name, std::string toml_text) {
   if (!valid_key_component(name))
     throw std::invalid_argument("rptdem config schema: preset name '" + name +
@@ -353,7 +422,61 @@ config config::resolve(const schema& s, const config_sources& src) {
   if (!src.preset.empty()) c.apply_preset(src.preset, src.file);
   if (!src.file.empty()) c.apply_file(src.file);
   for (const auto& o : src.overrides) c.apply_override(o);
+  c.check_rules();
   return c;
+}
+
+std::string config::describe_value(std::string_view key) const {
+  const key_spec* spec = schema_.find(schema_.current_name(key));
+  const std::string unit = spec && !spec->unit.empty() ? " [" + spec->unit + "]" : "";
+  return to_toml_literal(raw(key)) + unit;
+}
+
+void config::check_rules() const {
+  for (const auto& r : schema_.rules()) {
+    const std::string why = r.check(*this);
+    if (why.empty()) continue;
+    std::string keys;
+    for (std::size_t i = 0; i < r.keys.size(); ++i) {
+      const std::string& k = r.keys[i];
+      keys += (i == 0 ? "" : i + 1 == r.keys.size() ? " and " : ", ") + quote(k) + " = " +
+              describe_value(k) + from(origin(k));
+    }
+    fail(r.keys.front(), origin(r.keys.front()),
+         std::string(r.keys.size() == 1 ? "key " : "keys ") + keys + " " +
+             (r.keys.size() == 1 ? "is" : "are") + " invalid: " + why);
+  }
+}
+
+std::string config_difference(const config& there, const config& here,
+                              const std::vector<std::string>& ignore) {
+  const std::string k = here.first_difference(there, ignore);
+  if (k.empty()) return k;
+  return "key " + quote(k) + " is " + there.describe_value(k) + " there and " +
+         here.describe_value(k) + " here" + from(here.origin(k));
+}
+
+void check_checkpoint_config(const fs::path& file, std::string_view stored_toml,
+                             const config& cfg, const std::vector<std::string>& ignore) {
+  const std::string name = "rptdem checkpoint " + quote(file.string());
+  config stored(cfg.keys());
+  stored.apply_toml(stored_toml, name);
+  if (const std::string d = config_difference(stored, cfg, ignore); !d.empty())
+    throw checkpoint_error(name + " was written with another configuration: " + d +
+                           "; restart with the run's own options (or --config DIR/config.toml)");
+}
+
+std::string config::first_difference(const config& other,
+                                     const std::vector<std::string>& ignore) const {
+  for (const auto& k : schema_.keys()) {
+    const bool skipped = std::any_of(ignore.begin(), ignore.end(), [&](const std::string& p) {
+      return k.key.compare(0, p.size(), p) == 0;
+    });
+    if (skipped) continue;
+    const auto it = other.values_.find(k.key);
+    if (it == other.values_.end() || !same_value(it->second.v, raw(k.key))) return k.key;
+  }
+  return {};
 }
 
 namespace {
