@@ -16,6 +16,7 @@
 #include "io/cli.hpp"
 #include "io/files.hpp"
 #include "io/progress.hpp"
+#include "io/run_folder.hpp"
 
 #include "rptdem/contact/flat_joint.hpp"
 #include "rptdem/contact/linear.hpp"
@@ -26,6 +27,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 using namespace rptdem;
 
@@ -46,6 +48,16 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   size[0] = cfg.get<double>("sample.width");
   size[1] = cfg.get<double>("sample.height");
   if constexpr (Dim == 3) size[2] = cfg.get<double>("sample.depth");
+  engine::validate_bound(s, cfg, size);
+  // A restart's checkpoint is opened and its configuration compared (by value) before the
+  // output folder is claimed; nothing is written before the input is checked.
+  const std::string kind = engine::checkpoint_kind<Sim>();
+  std::optional<io::checkpoint_reader> ck;
+  if (!opt.restart.empty()) {
+    ck.emplace(opt.restart, kind, engine::checkpoint_version);
+    io::check_checkpoint_config(opt.restart, ck->get_string(), cfg);
+  }
+  io::run_folder folder(opt.out_dir, cfg, "rptdem_engine_run", ck.has_value(), opt.force);
   io::output_layout out(opt.out_dir);
   io::write_text_file(out.config_toml, cfg.to_toml());
   io::progress prog(io::progress::options{.quiet = opt.quiet});
@@ -89,13 +101,9 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   engine::recorder<Sim> rec;
   engine::protocol<Sim> pr;
   std::size_t rows_at_checkpoint = 0;
-  const std::string kind = engine::checkpoint_kind<Sim>();
-  if (!opt.restart.empty()) {
-    // Same configuration, geometry without grains, then the state from the checkpoint.
-    io::checkpoint_reader r(opt.restart, kind, engine::checkpoint_version);
-    if (r.get_string() != cfg.to_toml())
-      throw io::checkpoint_error("rptdem checkpoint '" + opt.restart.string() +
-                                 "': it was written with another configuration");
+  if (ck) {
+    // Same configuration (compared above), geometry without grains, then the state.
+    io::checkpoint_reader& r = *ck;
     b = engine::make_box(s, vec<Dim>::Zero(), size);
     s.prepare();
     pr = make_protocol();
@@ -192,6 +200,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   io::write_run_summary(out.summary_json, j,
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(),
                         omp_get_max_threads(), cfg);
+  folder.mark(io::run_state::finished);
   return 0;
 }
 

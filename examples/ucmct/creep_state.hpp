@@ -149,20 +149,6 @@ inline void save_checkpoint(const std::filesystem::path& file, const rptdem::io:
   w.commit(file);
 }
 
-/// The first key whose value differs between the configuration stored in a checkpoint and
-/// this run's, as a sentence; "" if none. Values are compared, not origins, so the run's own
-/// DIR/config.toml restarts it too; checkpoint.* keys do not change results and are skipped.
-inline std::string config_difference(const rptdem::io::config& stored, const rptdem::io::config& now) {
-  for (const auto& k : now.keys().keys()) {
-    if (k.key.starts_with("checkpoint.")) continue;
-    if (stored.raw(k.key) != now.raw(k.key))
-      return "key '" + k.key + "' is " + rptdem::io::to_toml_literal(stored.raw(k.key)) +
-             " there and " + rptdem::io::to_toml_literal(now.raw(k.key)) + " here (from " +
-             now.origin(k.key) + ")";
-  }
-  return "";
-}
-
 /// Restores the creep phase from `file` into c, s and pr (whose stages the caller builds
 /// afterwards, the same on both paths): the configuration is checked first, before any output
 /// is touched; then the box without grains, then the stored state. Returns the history row
@@ -179,11 +165,9 @@ inline std::uint64_t load_checkpoint(const std::filesystem::path& file, const rp
         (v < payload_version ? " (written by an older rptdem_ucmct, before the [kappa] keys); "
                                "rerun from the start"
                              : ""));
-  io::config stored(cfg.keys());
-  stored.apply_toml(r.get_string(), name);
-  if (const auto d = config_difference(stored, cfg); !d.empty())
-    throw io::checkpoint_error(name + " was written with another configuration: " + d +
-                               "; restart with the run's own options (or --config DIR/config.toml)");
+  // Values are compared, not text or origins, so the run's own DIR/config.toml restarts it
+  // too; checkpoint.* keys do not change results and are skipped.
+  io::check_checkpoint_config(file, r.get_string(), cfg, {"checkpoint."});
   c.box = rptdem::engine::make_box(
       s, rptdem::vec<Dim>::Zero(),
       rptdem::vec<Dim>(cfg.get<double>("sample.width"), cfg.get<double>("sample.height")));

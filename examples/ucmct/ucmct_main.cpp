@@ -7,7 +7,8 @@
 // creep failure.
 //   rptdem_ucmct --config examples/ucmct/ucmct.toml --preset quick --out out/ucmct_quick
 // A killed run resumes from its last creep checkpoint (DIR/restart.ckpt) with the same options
-// plus --restart out/ucmct_quick/restart.ckpt.
+// plus --restart out/ucmct_quick/restart.ckpt. A folder that holds a run is not overwritten
+// unless --force is given (io/run_folder.hpp); DIR/run_state records how the run ended.
 // Outputs (docs/engine.md contract): DIR/history.csv (creep), DIR/short_term/history.csv,
 // DIR/summary.json, DIR/config.toml, DIR/creep_rate.csv, DIR/stages.csv, DIR/vtk/,
 // DIR/plots/*.png.
@@ -28,6 +29,7 @@
 #include "io/files.hpp"
 #include "io/output.hpp"
 #include "io/progress.hpp"
+#include "io/run_folder.hpp"
 
 #include <omp.h>
 
@@ -86,20 +88,24 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   const settings k = read_settings(cfg);
   sim_t s;
   engine::configure_from(s, cfg);
-  io::output_layout out(opt.out_dir);
+  engine::validate_bound(
+      s, cfg, rptdem::vec<Dim>(cfg.get<double>("sample.width"), cfg.get<double>("sample.height")));
   io::progress prog(io::progress::options{.quiet = opt.quiet});
   creep_state c;
   engine::protocol<sim_t> pr;  // its stages are built below, the same on both paths
   std::uint64_t rows_at_checkpoint = 0;
-  if (!opt.restart.empty()) {
-    // Genesis and the short-term test are not re-run: their results are in the checkpoint.
-    rows_at_checkpoint = load_checkpoint(opt.restart, cfg, c, s, pr);
-    io::write_text_file(out.config_toml, cfg.to_toml());
+  const bool restart = !opt.restart.empty();
+  // Genesis and the short-term test are not re-run: their results are in the checkpoint,
+  // which is read (and its configuration compared) before the output folder is touched.
+  if (restart) rows_at_checkpoint = load_checkpoint(opt.restart, cfg, c, s, pr);
+  io::run_folder folder(opt.out_dir, cfg, "rptdem_ucmct", restart, opt.force);
+  io::output_layout out(opt.out_dir);
+  io::write_text_file(out.config_toml, cfg.to_toml());
+  if (restart) {
     prog.message("restarted from " + opt.restart.string() + " at step " +
                  std::to_string(s.step_count) + ", t_lab " +
                  io::format_double(s.t_lab() / 3600.0) + " h");
   } else {
-    io::write_text_file(out.config_toml, cfg.to_toml());
     genesis(s, cfg, k.kappa, c, prog);
     measure_peak(s, cfg, k.kappa, c, out, prog);
   }
@@ -115,11 +121,15 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   }
   add_creep_stages(pr, k, c);
   c.creep_wall.start();
-  if (const int rc = creep(s, pr, rec, c, cfg, k.creep, out, prog); rc != 0) return rc;
+  if (const int rc = creep(s, pr, rec, c, cfg, k.creep, out, prog); rc != 0) {
+    folder.mark(io::run_state::stopped);
+    return rc;
+  }
 
   auto stages = write_stage_tables(out.root, c, k.creep, s.step_count, s.broken_bonds());
   write_creep_plots(rec, out, c.marks);
   write_ucmct_summary(out, cfg, k, c, s, std::move(stages), omp_get_max_threads());
+  folder.mark(io::run_state::finished);
   return 0;
 }
 

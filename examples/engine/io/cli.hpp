@@ -1,7 +1,7 @@
 // io/cli.hpp: the command line every engine program shares, parsed with CLI11.
 //
 //     prog [--config FILE] [--preset NAME] [--set key=value]... [--out DIR]
-//          [--restart FILE] [--threads N] [--quiet] [--keys] [--help]
+//          [--restart FILE] [--force] [--threads N] [--quiet] [--keys] [--help]
 //
 //     int main(int argc, char** argv) {
 //       const auto schema = my_schema();
@@ -32,6 +32,7 @@ struct cli_options {
   std::filesystem::path restart{};     ///< --restart FILE: a checkpoint to resume ("" = none)
   int threads = 0;                     ///< --threads N (N >= 1); 0 = not given, host default
   bool quiet = false;                  ///< --quiet: no progress line
+  bool force = false;  ///< --force: replace the run in --out (moved to DIR.previous; run_folder.hpp)
 
   /// The config layers these options name (preset, file, overrides), for config::resolve.
   config_sources sources() const { return {preset, config_file, overrides}; }

@@ -53,6 +53,9 @@ cli_result parse_cli(int argc, const char* const* argv, const cli_info& info) {
       ->check(thread_count)
       ->type_name("N");
   app.add_flag("--quiet,-q", o.quiet, "no progress line");
+  app.add_flag("--force", o.force,
+               "replace the run that --out holds (it is moved to DIR.previous); with --restart, "
+               "continue a finished run");
   if (info.keys) app.add_flag("--keys", list_keys, "list the configuration keys and presets, then exit");
 
   std::ostringstream out, err;
