@@ -65,3 +65,8 @@ if(RPTDEM_TOOLS_TEST_SOURCES AND TARGET rptdem_creep_signature_lib)
                         rptdem_project_options)
   add_test(NAME tools COMMAND rptdem_tools_tests)
 endif()
+
+# The bad-input corpus of the programs (tests/bad_input/cases.txt).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/CMakeLists.txt)
+  add_subdirectory(bad_input)
+endif()

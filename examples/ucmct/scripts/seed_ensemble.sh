@@ -72,6 +72,9 @@ seed_cmd() {  # seed_cmd K ARGS...: seed K's command line, into the array cmd
     extra=(--set short.run=false --set creep.peak_override="$(num "$j" sigma_peak_Pa)"
            --set creep.peak_strain_override="$(num "$j" strain_at_peak)")
   fi
+  # A seed folder without summary.json holds an interrupted run: it is replaced (the
+  # program moves it to seed_K.previous; one still running is refused, not replaced).
+  [ -d "$out/seed_$k" ] && extra+=(--force)
   cmd=("$exe" --config "$here/ucmct.toml" --quiet --out "$out/seed_$k" "${threads[@]}"
        --set sample.seed="$k" --set hybrid.seed="$k" "${extra[@]}" "$@")
 }

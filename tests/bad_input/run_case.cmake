@@ -1,0 +1,55 @@
+# One case of the bad-input corpus (cases.txt): runs CMD ('|'-separated program and
+# arguments) in a fresh WORK directory (a copy of SETUP when given) and fails unless
+#   * its exit code is EXIT,
+#   * the first line of its stderr is the content of FIRST_FILE, exactly,
+#   * WORK holds afterwards exactly what it held before, byte for byte: bad input is refused
+#     before anything is written.
+cmake_minimum_required(VERSION 3.20)
+file(READ "${FIRST_FILE}" FIRST)
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+if(SETUP)
+  file(COPY "${SETUP}/" DESTINATION "${WORK}")
+endif()
+
+function(snapshot out)
+  file(GLOB_RECURSE _files LIST_DIRECTORIES true RELATIVE "${WORK}" "${WORK}/*")
+  list(SORT _files)
+  set(_s "")
+  foreach(f IN LISTS _files)
+    if(IS_DIRECTORY "${WORK}/${f}")
+      string(APPEND _s "${f}/\n")
+    else()
+      file(SHA256 "${WORK}/${f}" _h)
+      string(APPEND _s "${f} ${_h}\n")
+    endif()
+  endforeach()
+  set(${out} "${_s}" PARENT_SCOPE)
+endfunction()
+
+snapshot(_before)
+string(REPLACE "|" ";" _cmd "${CMD}")
+execute_process(COMMAND ${_cmd} RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
+snapshot(_after)
+
+string(FIND "${_err}" "\n" _nl)
+if(_nl GREATER -1)
+  string(SUBSTRING "${_err}" 0 ${_nl} _first)
+else()
+  set(_first "${_err}")
+endif()
+
+set(_fail "")
+if(NOT "${_rc}" STREQUAL "${EXIT}")
+  string(APPEND _fail "exit code ${_rc}, expected ${EXIT}\n")
+endif()
+if(NOT "${_first}" STREQUAL "${FIRST}")
+  string(APPEND _fail "first line of stderr:\n  ${_first}\nexpected:\n  ${FIRST}\n")
+endif()
+if(NOT "${_before}" STREQUAL "${_after}")
+  string(APPEND _fail "the run changed its directory; before:\n${_before}after:\n${_after}")
+endif()
+if(_fail)
+  message(FATAL_ERROR "${_fail}command: ${_cmd}\nstdout:\n${_out}\nstderr:\n${_err}")
+endif()
+message(STATUS "refused as expected (exit ${_rc}): ${_first}")
