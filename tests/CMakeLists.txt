@@ -18,6 +18,14 @@ target_link_libraries(rptdem_conformance_tests PRIVATE rptdem::rptdem doctest::d
                       rptdem_project_options)
 add_test(NAME conformance COMMAND rptdem_conformance_tests)
 
+# The fuzz test of every law: random valid parameters and kinematics, results finite, no
+# tension, the Coulomb bound (a few seconds; scripts/fuzz_laws.sh runs a long one).
+file(GLOB RPTDEM_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
+add_executable(rptdem_fuzz_tests ${RPTDEM_FUZZ_SOURCES})
+target_link_libraries(rptdem_fuzz_tests PRIVATE rptdem::rptdem doctest::doctest
+                      rptdem_project_options)
+add_test(NAME fuzz COMMAND rptdem_fuzz_tests)
+
 # Engine tests, once the example engine exists.
 file(GLOB RPTDEM_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
 if(RPTDEM_ENGINE_TEST_SOURCES AND TARGET rptdem_engine)
@@ -56,4 +64,9 @@ if(RPTDEM_TOOLS_TEST_SOURCES AND TARGET rptdem_creep_signature_lib)
   target_link_libraries(rptdem_tools_tests PRIVATE rptdem_creep_signature_lib doctest::doctest
                         rptdem_project_options)
   add_test(NAME tools COMMAND rptdem_tools_tests)
+endif()
+
+# The bad-input corpus of the programs (tests/bad_input/cases.txt).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/CMakeLists.txt)
+  add_subdirectory(bad_input)
 endif()

@@ -14,6 +14,7 @@ add_library(rptdem_engine_io STATIC
   src/output.cpp
   src/plots.cpp
   src/progress.cpp
+  src/run_folder.cpp
   src/summary.cpp
   src/vtk.cpp)
 target_include_directories(rptdem_engine_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -22,7 +23,8 @@ target_compile_features(rptdem_engine_io PUBLIC cxx_std_20)
 target_link_libraries(rptdem_engine_io
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus CLI11::CLI11 OpenMP::OpenMP_CXX)
-# -Werror (and the sanitizers) for our own sources, whenever the project defines them.
+# The warnings (-Werror with RPTDEM_WERROR) and the sanitizers for our own sources, whenever
+# the project defines them.
 if(TARGET rptdem_project_options)
   target_link_libraries(rptdem_engine_io PRIVATE rptdem_project_options)
 endif()

@@ -26,6 +26,10 @@
 namespace rptdem::tools {
 
 /// Thresholds (theory §7.2 [PROPOSED] values as defaults) and numerical choices.
+/// Upper bounds of the options' counts: min_rows and stress_stages_min [-], grid_intervals.
+inline constexpr std::size_t max_count = 1000000000;
+inline constexpr std::size_t max_grid_intervals = 1000000;
+
 struct analysis_options {
   double window_fraction = 0.02;       ///< [-] moving-average window / T_k (full width)
   double primary_early = 0.05;         ///< [-] early time of the primary ratio / T_k
@@ -52,9 +56,9 @@ struct analysis_options {
   double burst_factor = 10.0;          ///< [-] crack rate near failure / secondary value
   double rank_correlation_min = 0.7;   ///< [-] Spearman(rate, crack rate) at least
   double stress_r2_min = 0.9;          ///< [-] R^2 of ln(rate_min) vs stress at least
-  std::size_t stress_stages_min = 3;   ///< stages needed for the stress fit
-  std::size_t min_rows = 5;            ///< fewer rows: the stage is reported, not analysed
-  std::size_t grid_intervals = 200;    ///< analysis grid per stage (window = 4 intervals)
+  std::size_t stress_stages_min = 3;   ///< stages needed for the stress fit, [2, 1e9]
+  std::size_t min_rows = 5;            ///< fewer rows: the stage is reported, not analysed, [3, 1e9]
+  std::size_t grid_intervals = 200;    ///< analysis grid per stage (window = 4 intervals), [20, 1e6]
   // Log-binned rates and the primary criterion of theory §7.2.1.
   double bins_per_decade = 5.0;        ///< [1/decade] log bins at least this dense (>= 5)
   double bin_start = 1e-3;             ///< [-] first bin edge / T_k, from t_hold
