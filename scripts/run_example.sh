@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the main example end to end: the paper's first case, the uniaxial compression
-# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; 7 to 13
-# minutes on two cores), then checks its creep signatures. Results in out/ucmct/
+# multistage creep test on slate (docs/ucmct.md), default preset (11,849 grains; its run
+# time under the current time-map controller is not yet measured: docs/time_map.md, Cost),
+# then checks its creep signatures. Results in out/ucmct/
 # (override with RPTDEM_OUT). Installs what is missing, builds, runs. A second run into the
 # same folder is refused; `bash scripts/run_example.sh --force` moves the first to
 # out/ucmct.previous.

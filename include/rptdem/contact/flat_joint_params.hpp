@@ -78,16 +78,7 @@ struct flat_joint_params_base {
   /// kinematics within them (docs/flat_joint.md, "Bounds").
   void validate_base() const {
     using namespace bounds;
-    if (emod != 0.0) {
-      check::positive("emod", emod, "Pa");
-      check::in_range("emod", emod, "Pa", modulus_min, modulus_max);
-      check::in_range("kratio", kratio, "-", ratio_min, ratio_max);
-    } else {
-      check::positive("kn", kn, "Pa/m");
-      check::in_range("kn", kn, "Pa/m", area_stiffness_min, area_stiffness_max);
-      check::positive("ks", ks, "Pa/m");
-      check::in_range("ks", ks, "Pa/m", area_stiffness_min, area_stiffness_max);
-    }
+    check::deformability(emod, kratio, kn, ks, "Pa/m", area_stiffness_min, area_stiffness_max);
     check::non_negative("radius", radius, "m");
     if (radius == 0.0) {
       check::positive("rmul", rmul, "-");

@@ -48,16 +48,7 @@ struct linear_params_base {
   /// kinematics within them (docs/linear_model.md, "Bounds").
   void validate_base() const {
     using namespace bounds;
-    if (emod != 0.0) {
-      check::positive("emod", emod, "Pa");
-      check::in_range("emod", emod, "Pa", modulus_min, modulus_max);
-      check::in_range("kratio", kratio, "-", ratio_min, ratio_max);
-    } else {
-      check::positive("kn", kn, "N/m");
-      check::in_range("kn", kn, "N/m", stiffness_min, stiffness_max);
-      check::positive("ks", ks, "N/m");
-      check::in_range("ks", ks, "N/m", stiffness_min, stiffness_max);
-    }
+    check::deformability(emod, kratio, kn, ks, "N/m", stiffness_min, stiffness_max);
     check::in_range("mu", mu, "-", 0.0, coefficient_max);
     check::in_range("gr", gr, "m", -length_max, length_max);
     check::enumerator("mode", mode, 2);

@@ -2,6 +2,8 @@
 // every validate() uses, so that each message names the parameter, its value and its unit.
 #pragma once
 
+#include "rptdem/core/bounds.hpp"
+
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -64,6 +66,22 @@ inline void enumerator(std::string_view name, Enum e, int count) {
     os << "is not a known enumerator (0.." << count - 1 << ")";
     throw parameter_error(name, static_cast<double>(v), "-", os.str());
   }
+}
+
+/// A law's deformability, given either as E* and kappa* (emod != 0) or as the stiffnesses
+/// kn and ks themselves, in [k_min, k_max] of k_unit; E* and kappa* within rptdem::bounds.
+inline void deformability(double emod, double kratio, double kn, double ks,
+                          std::string_view k_unit, double k_min, double k_max) {
+  if (emod != 0.0) {
+    positive("emod", emod, "Pa");
+    in_range("emod", emod, "Pa", bounds::modulus_min, bounds::modulus_max);
+    in_range("kratio", kratio, "-", bounds::ratio_min, bounds::ratio_max);
+    return;
+  }
+  positive("kn", kn, k_unit);
+  in_range("kn", kn, k_unit, k_min, k_max);
+  positive("ks", ks, k_unit);
+  in_range("ks", ks, k_unit, k_min, k_max);
 }
 
 }  // namespace check
