@@ -23,7 +23,7 @@ history multistage(const std::vector<double>& rates, bool with_cracks = false) {
   // Built whole, not assigned member by member: GCC 12 at -O3 reports a false
   // -Wrestrict inside std::string::operator=(const char*) here (GCC PR 105329).
   h.columns = {.time = "t", .strain = "eps", .stage = "stage", .failure_flag = "",
-               .cracks = "", .stress = "sigma", .stress_target = "", .unbalanced = ""};
+               .cracks = "", .stress = "sigma", .stress_target = "", .unbalanced = "", .kappa = ""};
   double t0 = 0.0, e0 = 0.0;
   for (std::size_t k = 0; k < rates.size(); ++k) {
     for (int i = 0; i <= 200; ++i) {
