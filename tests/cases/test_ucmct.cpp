@@ -364,7 +364,11 @@ TEST_SUITE("ucmct_quick") {
     CHECK_FALSE(stages[0].at("failed").get<bool>());
     CHECK(stages[1].at("failed").get<bool>());
     CHECK(j.at("failed").get<bool>());
-    CHECK(stages[1].at("creep_strain").get<double>() > stages[0].at("creep_strain").get<double>());
+    // The failure stage strains more in time than the hold below it: its creep and, when it
+    // fails in a collapse, the collapse strain kept apart from it.
+    CHECK(stages[1].at("creep_strain").get<double>() +
+              stages[1].at("collapse_strain").get<double>() >
+          stages[0].at("creep_strain").get<double>());
     CHECK(stages[1].at("min_strain_rate_per_h").get<double>() >
           stages[0].at("min_strain_rate_per_h").get<double>());
     // The full stage ran in lab time before the last one (the time map, theory §1.6.8).
