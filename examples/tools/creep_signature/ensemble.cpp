@@ -144,10 +144,12 @@ ensemble_result ensemble_mean(const std::vector<history>& runs, const ensemble_o
     m.tau.erase(std::unique(m.tau.begin(), m.tau.end()), m.tau.end());
 
     const double n = static_cast<double>(runs.size());
+    // A copy of the binding: Clang 14 does not capture structured bindings in lambdas.
+    const auto stage_id = id;
     auto mean_of = [&](auto column) {
       std::vector<double> y(m.tau.size(), 0.0);
       for (std::size_t i = 0; i < runs.size(); ++i) {
-        const stage_rows& s = by_run[i].at(id);
+        const stage_rows& s = by_run[i].at(stage_id);
         const std::vector<double>& col = s.*column;
         for (std::size_t j = 0; j < m.tau.size(); ++j)
           y[j] += interpolate_linear(s.time, col, m.start_times[i] + m.tau[j]) / n;
