@@ -6,6 +6,11 @@ target_compile_options(rptdem_project_options INTERFACE -Wall -Wextra -Wpedantic
 option(RPTDEM_WERROR "Treat warnings in the project's own code as errors" OFF)
 if(RPTDEM_WERROR)
   target_compile_options(rptdem_project_options INTERFACE -Werror)
+  # GCC 12 at -O3 reports -Wrestrict inside libstdc++'s own std::string code wherever a
+  # string is built by concatenation (GCC bug 105329, fixed in GCC 13): not an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(rptdem_project_options INTERFACE -Wno-error=restrict)
+  endif()
 endif()
 # No fused multiply-add contraction: where the CPU has FMA the compiler would fuse a * b + c
 # by its own choice, so builds for different CPUs or flags would round differently, and a
