@@ -132,6 +132,30 @@ struct kappa_adapt {
     return m;
   }
 
+  /// One decision at the end of a window: t is the RPT time since the stage start [s], e the
+  /// strain (NaN without a strain measure). Updates m (kappa, counters, anchors, collapse)
+  /// and returns the new kappa.
+  double decide(kappa_memory& m, double t, double e) const {
+    const double u = m.n > 0 ? m.sum / static_cast<double>(m.n) : 0.0;
+    m.sum = 0.0;
+    m.n = 0;
+    if (!m.settled && u <= 1.0) {
+      m.settled = true;
+      m.t_settled = m.t_a = m.t_b = t;
+      m.e_settled = m.e_a = m.e_b = e;
+    }
+    const double tau = time_scale(m, t, e);
+    watch_collapse(m, u, tau);
+    m.time_scale = tau;
+    const double k = next(m.kappa, u, tau);
+    if (k != m.kappa) ++m.changes;
+    m.kappa = k;
+    m.last_t = t;
+    m.last_e = e;
+    return k;
+  }
+
+ private:
   /// The creep time scale tau at t (RPT time since the stage start [s]) and strain e, and the
   /// anchors moved on (theory §7.2.0). Before the stage settles, tau = t.
   double time_scale(kappa_memory& m, double t, double e) const {
@@ -165,30 +189,6 @@ struct kappa_adapt {
     m.e_b = e;
   }
 
-  /// One decision at the end of a window: t is the RPT time since the stage start [s], e the
-  /// strain (NaN without a strain measure). Updates m (kappa, counters, anchors, collapse)
-  /// and returns the new kappa.
-  double decide(kappa_memory& m, double t, double e) const {
-    const double u = m.n > 0 ? m.sum / static_cast<double>(m.n) : 0.0;
-    m.sum = 0.0;
-    m.n = 0;
-    if (!m.settled && u <= 1.0) {
-      m.settled = true;
-      m.t_settled = m.t_a = m.t_b = t;
-      m.e_settled = m.e_a = m.e_b = e;
-    }
-    const double tau = time_scale(m, t, e);
-    watch_collapse(m, u, tau);
-    m.time_scale = tau;
-    const double k = next(m.kappa, u, tau);
-    if (k != m.kappa) ++m.changes;
-    m.kappa = k;
-    m.last_t = t;
-    m.last_e = e;
-    return k;
-  }
-
- private:
   // Over the limit with kappa at the floor that the rule (not the lag cap) set, after the
   // stage settled: collapse_windows of those in a row are a collapse, from the first. A
   // burst the stage recovers from ends the run, and with it the collapse: a collapse is
