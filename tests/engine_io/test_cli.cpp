@@ -155,3 +155,101 @@ TEST_CASE("run_cli: the thread count is --threads, else the schema's threads key
   CHECK(threads({}) == 1);
   CHECK(threads({"--set", "output.threads_hint=3"}) == 3);
 }
+
+TEST_CASE("cli: --progress-interval sets the log's interval; it must be a positive number") {
+  const auto d = parse({});
+  REQUIRE(!d.should_exit);
+  CHECK(d.options.progress_interval_s == 10.0);
+  CHECK(d.options.progress_options().plain_interval_s == 10.0);
+  const auto r = parse({"--progress-interval", "2.5", "--quiet"});
+  REQUIRE_MESSAGE(!r.should_exit, r.message);
+  CHECK(r.options.progress_interval_s == 2.5);
+  const progress::options p = r.options.progress_options();
+  CHECK(p.plain_interval_s == 2.5);
+  CHECK(p.quiet);
+  CHECK(p.stream == stderr);
+  for (const char* bad : {"0", "-1", "nan", "inf", "abc", "1s", ""}) {
+    CAPTURE(bad);
+    const auto e = parse({"--progress-interval", bad});
+    CHECK(e.should_exit);
+    CHECK(e.exit_code != 0);
+    CHECK(e.message.find("--progress-interval") != std::string::npos);
+    CHECK(e.message.find("seconds") != std::string::npos);
+  }
+}
+
+namespace {
+
+// A program's built-in config file with two described presets.
+constexpr std::string_view builtin_text =
+    "[sample]\nheight = 0.3\n"
+    "[preset.quick]\ndescription = \"small and fast\"\nsample.width = 0.02\n"
+    "[preset.big]\ndescription = \"the full specimen\"\nsample.width = 0.5\n";
+
+schema width_height() {
+  schema s;
+  s.real("sample.width", 0.05, "m", "specimen width", checks::positive());
+  s.real("sample.height", 0.1, "m", "specimen height", checks::positive());
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("cli: without --config the built-in file is the file layer; --config replaces it") {
+  const schema s = width_height();
+  const cli_info info{.program = "prog", .keys = &s, .builtin = {"case.toml", builtin_text}};
+  const auto r = parse({"--preset", "quick", "--set", "sample.height=0.4"}, info);
+  REQUIRE_MESSAGE(!r.should_exit, r.message);
+  const config c = config::resolve(s, r.options.sources());
+  CHECK(c.get<double>("sample.width") == 0.02);
+  CHECK(c.origin("sample.width") == "preset 'quick' in built-in file 'case.toml'");
+  CHECK(c.get<double>("sample.height") == 0.4);  // --set over the file
+  const config f = config::resolve(s, parse({}, info).options.sources());
+  CHECK(f.get<double>("sample.height") == 0.3);
+  CHECK(f.origin("sample.height") == "built-in file 'case.toml'");
+  CHECK(f.get<double>("sample.width") == 0.05);  // no preset: its tables are definitions
+  // --config FILE replaces the built-in file: neither its keys nor its presets apply.
+  io_test::scratch_dir d;
+  io_test::spit(d / "mine.toml", "[preset.mine]\nsample.width = 0.07\n");
+  const auto m = parse({"--config", (d / "mine.toml").string(), "--preset", "mine"}, info);
+  REQUIRE_MESSAGE(!m.should_exit, m.message);
+  const config g = config::resolve(s, m.options.sources());
+  CHECK(g.get<double>("sample.width") == 0.07);
+  CHECK(g.get<double>("sample.height") == 0.1);
+  const auto q = parse({"--config", (d / "mine.toml").string(), "--preset", "quick"}, info);
+  CHECK_THROWS_WITH_AS(config::resolve(s, q.options.sources()),
+                       doctest::Contains("unknown preset 'quick'"), config_error);
+  // The help footer states the layers with the built-in file.
+  const auto h = parse({"--help"}, info);
+  CHECK(h.message.find("else the built-in case.toml") != std::string::npos);
+  CHECK(h.message.find("--list-presets") != std::string::npos);
+}
+
+TEST_CASE("cli: --list-presets prints one line per preset, of the file in use, and exits 0") {
+  const schema s = width_height();
+  const cli_info info{.program = "prog", .keys = &s, .builtin = {"case.toml", builtin_text}};
+  const auto r = parse({"--list-presets"}, info);
+  CHECK(r.should_exit);
+  CHECK(r.exit_code == 0);
+  CHECK(r.message == "big    the full specimen\nquick  small and fast\n");
+  // --keys lists the same names after the keys.
+  const auto k = parse({"--keys"}, info);
+  CHECK(k.exit_code == 0);
+  CHECK(k.message.find("sample.width") != std::string::npos);
+  CHECK(k.message.find("presets: big quick") != std::string::npos);
+  // With --config, that file's presets; a file that does not parse is an error naming it.
+  io_test::scratch_dir d;
+  io_test::spit(d / "mine.toml", "[preset.mine]\nsample.width = 0.07\n");
+  io_test::spit(d / "broken.toml", "[preset.mine\n");
+  const auto m = parse({"--config", (d / "mine.toml").string(), "--list-presets"}, info);
+  CHECK(m.exit_code == 0);
+  CHECK(m.message == "mine\n");
+  const auto b = parse({"--config", (d / "broken.toml").string(), "--list-presets"}, info);
+  CHECK(b.should_exit);
+  CHECK(b.exit_code == 1);
+  CHECK(b.message.find("prog: rptdem config: cannot parse file") != std::string::npos);
+  CHECK(b.message.find("broken.toml") != std::string::npos);
+  // Without a schema there is no --list-presets option; without presets it says so.
+  CHECK(parse({"--list-presets"}).exit_code != 0);
+  CHECK(parse({"--list-presets"}, {.keys = &s}).message == "no presets\n");
+}

@@ -357,3 +357,71 @@ TEST_CASE("config: configurations are compared by value, not by text or origin")
   m.apply_override("loading.rate=-0.0");
   CHECK(!config_difference(z, m).empty());
 }
+
+TEST_CASE("config: a built-in file is the file layer when no file is given") {
+  constexpr std::string_view text = "[preset.quick]\nsample.width = 0.03\n[loading]\nrate = 5.0\n";
+  const builtin_file b{"case.toml", text};
+  const config c = config::resolve(demo_schema(), {.preset = "quick", .builtin = b});
+  CHECK(c.get<double>("sample.width") == 0.03);  // the file's quick, not the registered one
+  CHECK(c.get<double>("sample.height") == 0.10);
+  CHECK(c.get<double>("loading.rate") == 5.0);
+  CHECK(c.origin("loading.rate") == "built-in file 'case.toml'");
+  // A given file replaces it.
+  scratch_dir d;
+  spit(d / "c.toml", "[loading]\ntarget = 3.0\n");
+  const config f = config::resolve(demo_schema(), {.file = d / "c.toml", .builtin = b});
+  CHECK(f.get<double>("loading.rate") == 1.0);
+  CHECK(f.get<double>("loading.target") == 3.0);
+  // Its bad keys are errors naming it.
+  const builtin_file bad{"case.toml", "[sample]\nwidht = 0.1\n"};
+  const auto e = catch_config_error([&] { config::resolve(demo_schema(), {.builtin = bad}); });
+  message_has(e, {"unknown key 'sample.widht'", "built-in file 'case.toml'"});
+}
+
+TEST_CASE("config: a preset's description is one line of text and configures nothing") {
+  scratch_dir d;
+  spit(d / "c.toml",
+       "[preset.small]\ndescription = \"a small sample\"\nsample.width = 0.01\n"
+       "[preset.plain]\nrun.seed = 3\n");
+  const config c = config::resolve(demo_schema(), {.preset = "small", .file = d / "c.toml"});
+  CHECK(c.get<double>("sample.width") == 0.01);
+  const auto presets = list_presets(demo_schema(), {.file = d / "c.toml"});
+  REQUIRE(presets.size() == 3);  // the file's two and the registered quick, by name
+  CHECK(presets[0].name == "plain");
+  CHECK(presets[0].description.empty());
+  CHECK(presets[1].name == "quick");
+  CHECK(presets[1].origin == "program");
+  CHECK(presets[2].name == "small");
+  CHECK(presets[2].description == "a small sample");
+  CHECK(presets[2].origin.find("c.toml") != std::string::npos);
+  CHECK(describe_presets(presets) == "plain\nquick\nsmall  a small sample\n");
+  // A registered preset describes itself the same way.
+  schema s = demo_schema();
+  s.add_preset("tiny", "description = \"tiny\"\nsample.width = 0.001\n");
+  CHECK(config::resolve(s, {.preset = "tiny"}).get<double>("sample.width") == 0.001);
+  CHECK(list_presets(s, {}).back().description == "tiny");
+  // Not text, or not one line: an error naming the key and the preset.
+  spit(d / "n.toml", "[preset.small]\ndescription = 3\n");
+  spit(d / "m.toml", "[preset.small]\ndescription = \"two\\nlines\"\n");
+  for (const char* f : {"n.toml", "m.toml"}) {
+    CAPTURE(f);
+    const auto e = catch_config_error(
+        [&] { config::resolve(demo_schema(), {.preset = "small", .file = d / f}); });
+    message_has(e, {"'description'", "preset 'small'", f});
+    CHECK_THROWS_AS(list_presets(demo_schema(), {.file = d / f}), config_error);
+  }
+  // Outside a preset it is no key, and no schema may declare it.
+  spit(d / "top.toml", "description = \"x\"\n");
+  CHECK_THROWS_AS(config::resolve(demo_schema(), {.file = d / "top.toml"}), config_error);
+  CHECK_THROWS_AS(schema().string("description", "", "x"), std::invalid_argument);
+  CHECK_NOTHROW(schema().string("case.description", "", "x"));
+}
+
+TEST_CASE("config: an unknown preset lists the file's presets and the registered ones") {
+  scratch_dir d;
+  spit(d / "c.toml", "[preset.mine]\nrun.seed = 3\n");
+  const auto e = catch_config_error(
+      [&] { config::resolve(demo_schema(), {.preset = "slow", .file = d / "c.toml"}); });
+  message_has(e, {"unknown preset 'slow' (not in file",
+                  "c.toml' either); known presets: mine, quick"});
+}

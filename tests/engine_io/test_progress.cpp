@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 using namespace rptdem::io;
 
@@ -16,9 +18,9 @@ struct harness {
   std::FILE* f = std::tmpfile();
   double t = 0;
   progress p;
-  harness(progress::mode m, bool quiet = false)
+  harness(progress::mode m, bool quiet = false, double plain_interval_s = 10.0)
       : p(progress::options{.quiet = quiet, .stream = f, .style = m, .tty_interval_s = 0.25,
-                            .plain_interval_s = 10.0, .clock = [this] { return t; }}) {}
+                            .plain_interval_s = plain_interval_s, .clock = [this] { return t; }}) {}
   ~harness() { std::fclose(f); }
   std::string text() {
     std::fflush(f);
@@ -31,6 +33,14 @@ struct harness {
 };
 
 std::size_t count(const std::string& s, char c) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), c)); }
+
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  for (std::size_t nl; (nl = s.find('\n', at)) != std::string::npos; at = nl + 1)
+    out.push_back(s.substr(at, nl - at));
+  return out;
+}
 
 }  // namespace
 
@@ -116,4 +126,56 @@ TEST_CASE("progress: durations and the formatted line") {
   CHECK(progress::format_duration(-1) == "?");
   const std::string line = progress::format({.stage = "genesis"}, std::nan(""), std::nan(""));
   CHECK(line == "genesis");
+}
+
+TEST_CASE("progress: in a log, one plain line per interval: stage, %, steps/s, ETA") {
+  harness h(progress::mode::automatic, false, 2.0);  // a tmpfile is no terminal
+  REQUIRE(h.f);
+  CHECK_FALSE(h.p.is_tty());
+  for (int i = 0; i <= 200; ++i) {  // 20 s in steps of 0.1 s, 1000 steps/s, a 40 s stage
+    h.t = i / 10.0;
+    h.p.update({.stage = "creep 1/2", .fraction = h.t / 40, .strain = 1e-3, .step = 100 * i});
+  }
+  const std::string s = h.text();
+  CHECK(count(s, '\r') == 0);
+  const auto lines = lines_of(s);
+  REQUIRE(lines.size() == 11);  // t = 0, 2, ..., 20
+  CHECK(s.back() == '\n');
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    CAPTURE(lines[k]);
+    CHECK(lines[k].rfind("creep 1/2  ", 0) == 0);
+    CHECK(lines[k].find('%') != std::string::npos);
+    if (k == 0) continue;  // the first line, at step 0, has no step count, rate or ETA yet
+    CHECK(lines[k].find("step " + std::to_string(2000 * k)) != std::string::npos);
+    CHECK(lines[k].find("1e+03 steps/s") != std::string::npos);
+    CHECK(lines[k].find("ETA ") != std::string::npos);
+  }
+  CHECK(lines[5].find(" 25.0%") != std::string::npos);  // t = 10 s
+  CHECK(lines[5].find("ETA 0:00:30") != std::string::npos);
+  // The last line of a stage at the step just printed is not repeated; a later one is.
+  h.p.finish({.stage = "creep 1/2", .fraction = 0.5, .step = 20000});
+  CHECK(lines_of(h.text()).size() == 11);
+  h.t = 20.5;
+  h.p.message("stage 1 held");
+  h.p.finish({.stage = "creep 1/2", .fraction = 0.51, .step = 20500});
+  const auto all = lines_of(h.text());
+  REQUIRE(all.size() == 13);
+  CHECK(all[11] == "stage 1 held");
+  CHECK(all[12].find("step 20500") != std::string::npos);
+  CHECK(count(h.text(), '\r') == 0);
+}
+
+TEST_CASE("progress: the log's interval is the option's, whatever the update rate") {
+  for (const double interval : {0.5, 2.5, 10.0}) {
+    CAPTURE(interval);
+    harness h(progress::mode::plain, false, interval);
+    for (int i = 0; i <= 3000; ++i) {  // 30 s in steps of 10 ms
+      h.t = i / 100.0;
+      h.p.update({.stage = "hold", .fraction = h.t / 60, .step = i});
+    }
+    const std::string s = h.text();
+    CHECK(count(s, '\r') == 0);
+    // One line at t = 0, then one per interval (steps of 10 ms land on it exactly).
+    CHECK(lines_of(s).size() == 1 + static_cast<std::size_t>(std::floor(30.0 / interval)));
+  }
 }

@@ -4,7 +4,9 @@
 //     schema defaults  <-  preset  <-  config file (TOML)  <-  --set key=value overrides
 //
 // A preset is a TOML table `[preset.NAME]` inside the config file, or a TOML text the host
-// registers in the schema (the file's table wins if both exist). Every key must be declared:
+// registers in the schema (the file's table wins if both exist); its `description` key is a
+// one-line description (--list-presets), not a configuration key. The config file is the one
+// given (--config), else the program's built-in one (builtin_file). Every key must be declared:
 // an unknown key, a value of the wrong type, or a value its check rejects throws
 // rptdem::io::config_error naming the key and the source it came from. See docs/engine_io.md.
 //
@@ -89,9 +91,18 @@ struct key_spec {
   value_check check{};      ///< optional; empty = any value of the right type
 };
 
+/// A preset that --preset NAME can choose, as --list-presets shows it.
+struct preset_info {
+  std::string name{};
+  std::string description{};  ///< its `description` key, one line ("" if it has none)
+  /// Where it is defined: "file '...'", "built-in file '...'" or "program" (registered).
+  std::string origin{};
+};
+
 /// The set of keys a host accepts, with their defaults, and the presets it registers.
 /// Keys are dotted paths of letters, digits, '_' and '-'; a key may not be a prefix table of
-/// another ("a" and "a.b" cannot both exist); the table name "preset" is reserved.
+/// another ("a" and "a.b" cannot both exist); the table name "preset" is reserved, and so is
+/// the top-level name "description" (a preset's description).
 /// Declaration errors are programming errors and throw std::invalid_argument.
 class schema {
  public:
@@ -127,7 +138,8 @@ class schema {
   const std::vector<key_rule>& rules() const noexcept { return rules_; }
 
   /// Registers a preset as TOML text (same syntax as a config file, without the
-  /// `[preset.NAME]` header). The text is parsed and checked when the preset is applied.
+  /// `[preset.NAME]` header; a `description = "..."` line describes it). The text is parsed
+  /// and checked when the preset is applied.
   schema& add_preset(std::string name, std::string toml_text);
 
   /// The key's spec, or nullptr if undeclared.
@@ -141,6 +153,8 @@ class schema {
   /// A human-readable table of all keys (key, type, default, unit, description) and the
   /// registered presets, for `--keys`.
   std::string describe() const;
+  /// The same table, followed by the names of `presets` (those of a program's config file).
+  std::string describe(const std::vector<preset_info>& presets) const;
 
  private:
   std::vector<key_spec> keys_;
@@ -150,12 +164,27 @@ class schema {
   std::map<std::string, std::string, std::less<>> renamed_;   ///< old key -> new (get())
 };
 
+/// A config file compiled into a program (CMake: rptdem_case_program; io/case_config.hpp).
+struct builtin_file {
+  std::string_view name{};  ///< the file's name, as origins quote it ("ucmct.toml"); "" = none
+  std::string_view text{};  ///< its TOML text
+};
+
 /// Where the layers come from. Empty members are skipped.
 struct config_sources {
   std::string preset{};                ///< preset name ("" = none)
   std::filesystem::path file{};        ///< TOML config file ("" = none)
   std::vector<std::string> overrides{};  ///< "key=value", value parsed as TOML (see apply_override)
+  builtin_file builtin{};  ///< the program's own config file: the file layer when `file` is ""
 };
+
+/// The presets `sources` offer: the `[preset.NAME]` tables of the config file (`file`, else
+/// `builtin`) and the schema's registered presets (a file's table of the same name replaces
+/// the registered one), sorted by name. Throws config_error for a file that does not parse,
+/// a `preset` entry that is not a table, or a description that is not one line of text.
+std::vector<preset_info> list_presets(const schema& s, const config_sources& sources);
+/// One line per preset, "NAME  description", the names in one column; "no presets" if none.
+std::string describe_presets(const std::vector<preset_info>& presets);
 
 /// A fully resolved configuration: every declared key has exactly one value, typed.
 /// Holds its own copy of the schema.
@@ -165,9 +194,10 @@ class config {
   explicit config(schema s);
 
   /// The whole precedence chain: defaults <- preset <- file <- overrides, then the schema's
-  /// rules (check_rules). The preset is searched first in the file's `[preset.NAME]` table,
-  /// then in the schema's registered presets; an unknown preset name throws config_error
-  /// listing the known ones.
+  /// rules (check_rules). The file is sources.file, else sources.builtin (origin "built-in
+  /// file 'NAME'"). The preset is searched first in the file's `[preset.NAME]` table, then in
+  /// the schema's registered presets; an unknown preset name throws config_error listing the
+  /// known ones.
   static config resolve(const schema& s, const config_sources& sources);
 
   /// Checks the schema's rules: the first one violated throws config_error naming every key
@@ -188,6 +218,9 @@ class config {
   /// Applies the preset `name`: from `file`'s `[preset.NAME]` table if `file` is given and has
   /// it, else from the schema's registered preset.
   void apply_preset(std::string_view name, const std::filesystem::path& file = {});
+  /// The same with the file given as its TOML text and its origin ("" = no file).
+  void apply_preset(std::string_view name, std::string_view file_text,
+                    std::string_view file_origin);
   /// Applies a TOML file's keys; its `[preset.*]` tables are skipped (they are definitions).
   void apply_file(const std::filesystem::path& file);
   /// Applies TOML text (e.g. a config.toml stored in a checkpoint); `origin` names it in errors.

@@ -3,9 +3,10 @@
 //     stage 3/5 hold  42.0%  strain 0.231%  broken 1204  8.31e+04 steps/s  ETA 0:12:05
 //
 // On a terminal the line is rewritten in place with '\r' at most every `tty_interval_s`
-// (default 0.25 s). When stderr is not a terminal (a log file, CI) plain lines are printed at
-// most every `plain_interval_s` (default 10 s). --quiet turns it off. update() is cheap
-// (one clock read when nothing is printed), so the host may call it every step.
+// (default 0.25 s). When stderr is not a terminal (a log file, a pipe, CI) a plain line,
+// ended by '\n' and without '\r', is printed every `plain_interval_s` (default 10 s;
+// --progress-interval) and at each new stage. --quiet turns it off. update() is cheap (one
+// clock read when nothing is printed), so the host may call it every step.
 #pragma once
 
 #include <cstdint>
@@ -46,7 +47,8 @@ class progress {
   /// call of a new stage). Steps/s is measured between prints; the ETA extrapolates the
   /// fraction done over the time spent in the current stage.
   void update(const progress_status& s);
-  /// Prints the final state of a stage or run and ends the line.
+  /// Prints the final state of a stage or run and ends the line (in a log, unless the last
+  /// line already shows this stage at this step).
   void finish(const progress_status& s);
   /// Prints a message on its own line without garbling the progress line.
   void message(std::string_view text);

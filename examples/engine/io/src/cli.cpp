@@ -5,24 +5,54 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 
 namespace rptdem::io {
 
+namespace {
+
+// The layers as --help states them: the config file is --config FILE, else the built-in one.
+std::string layers_footer(const cli_info& info) {
+  const bool builtin = !info.builtin.name.empty();
+  std::string text = "Configuration layers, later winning: schema defaults < --preset < ";
+  if (builtin)
+    text += "config file < --set.\nThe config file is --config FILE, else the built-in " +
+            std::string(info.builtin.name) + " (--config replaces it).\n";
+  else
+    text += "--config file < --set.\n";
+  return text +
+         "--preset NAME takes the config file's [preset.NAME] table, else the program's own\n"
+         "preset of that name; --list-presets lists them.\n"
+         "Values given to --set are TOML: --set sample.width=0.05 --set stages.ratio=[0.5,0.6]\n"
+         "--set case.name=slate (an unquoted word is accepted for string keys).";
+}
+
+// --progress-interval: a positive, finite number of seconds.
+std::string check_interval(const std::string& s) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size()) return "'" + s + "' is not a number of seconds";
+  if (!std::isfinite(v) || v <= 0.0)
+    return s + " s is invalid: must be a positive number of seconds";
+  return {};
+}
+
+}  // namespace
+
 cli_result parse_cli(int argc, const char* const* argv, const cli_info& info) {
   cli_result r;
   cli_options& o = r.options;
   o.out_dir = info.default_out;
   std::string config_file, out_dir = info.default_out.string(), restart;
-  bool list_keys = false;
+  bool list_keys = false, list_presets_flag = false;
 
   CLI::App app{info.description, info.program};
-  app.footer(
-      "Configuration layers, later winning: schema defaults < --preset < --config file < --set.\n"
-      "Values given to --set are TOML: --set sample.width=0.05 --set stages.ratio=[0.5,0.6]\n"
-      "--set case.name=slate (an unquoted word is accepted for string keys).");
+  app.footer(layers_footer(info));
+  app.get_formatter()->column_width(34);  // room for "--progress-interval SECONDS=10"
   // Validators with an empty description, so --help shows "FILE", not "FILE:FILE".
   CLI::Validator existing_file = CLI::ExistingFile;
   existing_file.description("");
@@ -53,10 +83,18 @@ cli_result parse_cli(int argc, const char* const* argv, const cli_info& info) {
       ->check(thread_count)
       ->type_name("N");
   app.add_flag("--quiet,-q", o.quiet, "no progress line");
+  app.add_option("--progress-interval", o.progress_interval_s,
+                 "seconds between progress lines when stderr is not a terminal (a log, a pipe)")
+      ->check(CLI::Validator(check_interval, ""))
+      ->type_name("SECONDS")
+      ->capture_default_str();
   app.add_flag("--force", o.force,
                "replace the run that --out holds (it is moved to DIR.previous); with --restart, "
                "continue a finished run");
-  if (info.keys) app.add_flag("--keys", list_keys, "list the configuration keys and presets, then exit");
+  if (info.keys) {
+    app.add_flag("--keys", list_keys, "list the configuration keys and presets, then exit");
+    app.add_flag("--list-presets", list_presets_flag, "list the presets, one line each, then exit");
+  }
 
   std::ostringstream out, err;
   try {
@@ -72,10 +110,17 @@ cli_result parse_cli(int argc, const char* const* argv, const cli_info& info) {
   o.config_file = config_file;
   o.out_dir = out_dir;
   o.restart = restart;
-  if (list_keys) {
+  o.builtin = info.builtin;
+  if (list_keys || list_presets_flag) {
     r.should_exit = true;
-    r.exit_code = 0;
-    r.message = info.keys->describe();
+    try {
+      const auto presets = list_presets(*info.keys, o.sources());
+      r.message = list_keys ? info.keys->describe(presets) : describe_presets(presets);
+      r.exit_code = 0;
+    } catch (const std::exception& e) {  // a config file that does not read
+      r.message = info.program + ": " + e.what() + "\n";
+      r.exit_code = 1;
+    }
   }
   return r;
 }

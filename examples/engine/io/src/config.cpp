@@ -28,6 +28,8 @@ std::string_view type_name(value_type t) noexcept {
 namespace {
 
 constexpr std::string_view reserved_table = "preset";
+// A preset's one-line description: a key of its table that configures nothing.
+constexpr std::string_view description_key = "description";
 
 value_type type_of(const value& v) { return static_cast<value_type>(v.index()); }
 
@@ -157,6 +159,63 @@ toml::table parse_toml(std::string_view text, std::string_view origin) {
   }
 }
 
+std::string read_config_file(const fs::path& file, const std::string& origin) {
+  try {
+    return read_text_file(file);
+  } catch (const io_error&) {
+    fail("", origin, "cannot read config " + origin);
+  }
+}
+
+std::string file_origin(const fs::path& file) { return "file " + quote(file.string()); }
+
+// The config file layer of a set of sources: the given file, else the built-in one.
+struct file_layer {
+  bool given = false;
+  std::string text{};
+  std::string origin{};
+};
+
+file_layer file_layer_of(const config_sources& src) {
+  if (!src.file.empty()) {
+    const std::string origin = file_origin(src.file);
+    return {true, read_config_file(src.file, origin), origin};
+  }
+  if (!src.builtin.name.empty())
+    return {true, std::string(src.builtin.text), "built-in file " + quote(src.builtin.name)};
+  return {};
+}
+
+// A preset's description: one line of text.
+std::string preset_description(const toml::node& n, std::string_view origin) {
+  const auto* s = n.as_string();
+  if (!s)
+    fail(description_key, origin,
+         "key 'description'" + from(origin) + ": expected string, got " +
+             std::string(toml_type_name(n)) + " (a preset's one-line description)");
+  if (s->get().find_first_of("\r\n") != std::string::npos)
+    fail(description_key, origin,
+         "key 'description'" + from(origin) +
+             " spans several lines (a preset's one-line description)");
+  return s->get();
+}
+
+// The `[preset.NAME]` tables of a parsed config file (empty if it has none); anything else
+// under `preset` is an error.
+const toml::table* preset_tables(const toml::table& t, std::string_view origin) {
+  const toml::node* node = t.get(reserved_table);
+  if (!node) return nullptr;
+  const auto* presets = node->as_table();
+  bool all_tables = presets != nullptr;
+  if (presets)
+    for (const auto& [name, p] : *presets) all_tables = all_tables && p.is_table();
+  if (!all_tables)
+    fail(reserved_table, origin,
+         "'preset' is reserved for [preset.NAME] tables" + from(origin) +
+             "; choose a preset with --preset NAME");
+  return presets;
+}
+
 }  // namespace
 
 std::string to_toml_literal(const value& v) {
@@ -281,6 +340,7 @@ schema& schema::add(key_spec spec) {
   if (!std::all_of(parts.begin(), parts.end(), valid_key_component))
     bad("is not a dotted path of [A-Za-z0-9_-] words");
   if (parts.front() == reserved_table) bad("uses the reserved table name 'preset'");
+  if (k == description_key) bad("is reserved for a preset's one-line description");
   for (const auto& other : keys_) {
     if (other.key == k) bad("is declared twice");
     if (is_table_prefix(other.key, k) || is_table_prefix(k, other.key))
@@ -384,7 +444,9 @@ const key_spec* schema::find(std::string_view key) const {
   return nullptr;
 }
 
-std::string schema::describe() const {
+std::string schema::describe() const { return describe(list_presets(*this, {})); }
+
+std::string schema::describe(const std::vector<preset_info>& presets) const {
   std::size_t wk = 3, wt = 4, wd = 7;
   for (const auto& s : keys_) {
     wk = std::max(wk, s.key.size());
@@ -403,9 +465,9 @@ std::string schema::describe() const {
        << pad(to_toml_literal(s.default_value), wd) << "  " << pad(s.unit.empty() ? "" : "[" + s.unit + "]", 4)
        << "  " << s.description << "\n";
   }
-  if (!presets_.empty()) {
+  if (!presets.empty()) {
     os << "\npresets:";
-    for (const auto& [name, text] : presets_) os << " " << name;
+    for (const auto& p : presets) os << " " << p.name;
     os << "\n";
   }
   return os.str();
@@ -419,8 +481,9 @@ config::config(schema s) : schema_(std::move(s)) {
 
 config config::resolve(const schema& s, const config_sources& src) {
   config c(s);
-  if (!src.preset.empty()) c.apply_preset(src.preset, src.file);
-  if (!src.file.empty()) c.apply_file(src.file);
+  const file_layer file = file_layer_of(src);
+  if (!src.preset.empty()) c.apply_preset(src.preset, file.text, file.given ? file.origin : "");
+  if (file.given) c.apply_toml(file.text, file.origin);
   for (const auto& o : src.overrides) c.apply_override(o);
   c.check_rules();
   return c;
@@ -569,30 +632,11 @@ void for_each_leaf(const toml::table& t, const std::string& prefix, bool skip_pr
     const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (skip_presets && prefix.empty() && k.str() == reserved_table) {
       // Only [preset.NAME] tables may live there; `preset = "x"` would be silently ignored.
-      const auto* presets = node.as_table();
-      bool all_tables = presets != nullptr;
-      if (presets)
-        for (const auto& [name, p] : *presets) all_tables = all_tables && p.is_table();
-      if (!all_tables)
-        fail(key, origin,
-             "'preset' is reserved for [preset.NAME] tables" + from(origin) +
-                 "; choose a preset with --preset NAME");
+      preset_tables(t, origin);
       continue;
     }
     if (const auto* sub = node.as_table()) for_each_leaf(*sub, key, false, origin, f);
     else f(key, node);
-  }
-}
-
-}  // namespace
-
-namespace {
-
-std::string read_config_file(const fs::path& file, const std::string& origin) {
-  try {
-    return read_text_file(file);
-  } catch (const io_error&) {
-    fail("", origin, "cannot read config " + origin);
   }
 }
 
@@ -608,33 +652,90 @@ void config::apply_toml(std::string_view text, std::string_view origin) {
 }
 
 void config::apply_file(const fs::path& file) {
-  const std::string origin = "file " + quote(file.string());
+  const std::string origin = file_origin(file);
   apply_toml(read_config_file(file, origin), origin);
 }
 
 void config::apply_preset(std::string_view name, const fs::path& file) {
-  if (!file.empty()) {
-    const std::string file_origin = "file " + quote(file.string());
-    const toml::table t = parse_toml(read_config_file(file, file_origin), file_origin);
-    if (const auto* p = t["preset"][name].as_table()) {
-      const std::string origin = "preset " + quote(name) + " in " + file_origin;
-      for_each_leaf(*p, "", false, origin, [&](const std::string& key, const toml::node& n) {
-        const key_spec* spec = schema_.find(key);
-        if (!spec) unknown_key(key, origin);
-        set(key, convert(n, *spec, origin), origin);
-      });
-      return;
+  if (file.empty()) return apply_preset(name, "", "");
+  const std::string origin = file_origin(file);
+  apply_preset(name, read_config_file(file, origin), origin);
+}
+
+void config::apply_preset(std::string_view name, std::string_view file_text,
+                          std::string_view file_origin) {
+  // The keys of a preset's table; its description configures nothing.
+  const auto apply = [&](const toml::table& preset, const std::string& origin) {
+    for_each_leaf(preset, "", false, origin, [&](const std::string& key, const toml::node& n) {
+      if (key == description_key) {
+        preset_description(n, origin);
+        return;
+      }
+      const key_spec* spec = schema_.find(key);
+      if (!spec) unknown_key(key, origin);
+      set(key, convert(n, *spec, origin), origin);
+    });
+  };
+  std::vector<std::string> known;
+  if (!file_origin.empty()) {
+    const toml::table t = parse_toml(file_text, file_origin);
+    if (const toml::table* presets = preset_tables(t, file_origin)) {
+      if (const auto* p = presets->get_as<toml::table>(name))
+        return apply(*p, "preset " + quote(name) + " in " + std::string(file_origin));
+      for (const auto& [n, p] : *presets) known.emplace_back(n.str());
     }
   }
   const auto it = schema_.presets().find(name);
   if (it == schema_.presets().end()) {
-    std::string known;
-    for (const auto& [n, text] : schema_.presets()) known += (known.empty() ? "" : ", ") + n;
+    for (const auto& [n, text] : schema_.presets()) known.push_back(n);
+    std::sort(known.begin(), known.end());
+    known.erase(std::unique(known.begin(), known.end()), known.end());
+    std::string list;
+    for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
     fail("", "preset " + quote(name),
-         "unknown preset " + quote(name) + (file.empty() ? "" : " (not in file " + quote(file.string()) + " either)") +
-             "; known presets: " + (known.empty() ? "none" : known));
+         "unknown preset " + quote(name) +
+             (file_origin.empty() ? "" : " (not in " + std::string(file_origin) + " either)") +
+             "; known presets: " + (list.empty() ? "none" : list));
   }
-  apply_toml(it->second, "preset " + quote(name));
+  const std::string origin = "preset " + quote(name);
+  apply(parse_toml(it->second, origin), origin);
+}
+
+std::vector<preset_info> list_presets(const schema& s, const config_sources& src) {
+  std::map<std::string, preset_info, std::less<>> all;
+  const auto add = [&](std::string_view name, const toml::table& t, const std::string& where,
+                       const std::string& origin) {
+    const toml::node* d = t.get(description_key);
+    all[std::string(name)] = {std::string(name), d ? preset_description(*d, origin) : "", where};
+  };
+  for (const auto& [name, text] : s.presets()) {
+    const std::string origin = "preset " + quote(name);
+    add(name, parse_toml(text, origin), "program", origin);
+  }
+  const file_layer file = file_layer_of(src);
+  if (file.given) {
+    const toml::table t = parse_toml(file.text, file.origin);
+    if (const toml::table* presets = preset_tables(t, file.origin))
+      for (const auto& [name, p] : *presets)
+        add(name.str(), *p.as_table(), file.origin,
+            "preset " + quote(name.str()) + " in " + file.origin);
+  }
+  std::vector<preset_info> out;
+  for (auto& [name, p] : all) out.push_back(std::move(p));
+  return out;
+}
+
+std::string describe_presets(const std::vector<preset_info>& presets) {
+  if (presets.empty()) return "no presets\n";
+  std::size_t w = 0;
+  for (const auto& p : presets) w = std::max(w, p.name.size());
+  std::string out;
+  for (const auto& p : presets) {
+    std::string line = p.name;
+    if (!p.description.empty()) line += std::string(w - p.name.size() + 2, ' ') + p.description;
+    out += line + "\n";
+  }
+  return out;
 }
 
 void config::apply_override(std::string_view kv) {

@@ -61,7 +61,8 @@ std::string progress::format(const progress_status& s, double steps_per_s, doubl
 void progress::print(const progress_status& s, bool final_line) {
   const double t = now();
   const double dt = t - last_t_;
-  if (dt > 0 && s.step >= last_step_) rate_ = static_cast<double>(s.step - last_step_) / dt;
+  // No steps since the last print (a stage's first line, a run's last): the rate stands.
+  if (dt > 0 && s.step > last_step_) rate_ = static_cast<double>(s.step - last_step_) / dt;
   last_t_ = t;
   last_step_ = s.step;
   double eta = std::numeric_limits<double>::quiet_NaN();
@@ -107,6 +108,8 @@ void progress::update(const progress_status& s) {
 
 void progress::finish(const progress_status& s) {
   if (opt_.quiet) return;
+  // A log already holds this stage at this step (an update() just printed it).
+  if (!tty_ && started_ && s.stage == stage_ && s.step == last_step_) return;
   if (!started_ || s.stage != stage_) {
     if (!started_) {
       last_t_ = now();
