@@ -60,7 +60,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   io::run_folder folder(opt.out_dir, cfg, "rptdem_engine_run", ck.has_value(), opt.force);
   io::output_layout out(opt.out_dir);
   io::write_text_file(out.config_toml, cfg.to_toml());
-  io::progress prog(io::progress::options{.quiet = opt.quiet});
+  io::progress prog(opt.progress_options());
   const auto wall0 = std::chrono::steady_clock::now();
   engine::box<Dim> b;
   engine::install_report ir;
@@ -115,8 +115,10 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     prog.message("restarted from " + opt.restart.string() + " at step " + std::to_string(s.step_count()));
   } else {
     auto g = engine::genesis_from<Dim>(cfg, size);
-    prog.update({.stage = "genesis", .step = 0});
-    gr = engine::radius_expansion(s, g, b);
+    gr = engine::radius_expansion(s, g, b, [&prog](const std::string& phase, double f,
+                                                   std::uint64_t step) {
+      prog.update({.stage = phase, .fraction = f, .step = static_cast<std::int64_t>(step)});
+    });
     const auto in = engine::install_from(cfg);
     ir = engine::install_hybrid<1>(s, in);
     s.compute_forces();
@@ -164,7 +166,9 @@ int run(const io::config& cfg, const io::cli_options& opt) {
     if (ended) marks.push_back(s.t_rpt());
     if (ended || (ck_every && n % ck_every == 0)) checkpoint();
     if (!pr.done())
-      prog.update({.stage = pr.stages[pr.index].name, .fraction = pr.fraction(s),
+      // A stage that has not begun has done nothing (its step count is the last stage's).
+      prog.update({.stage = pr.stages[pr.index].name,
+                   .fraction = pr.started ? pr.fraction(s) : 0.0,
                    .strain = b.strain(s, 1),
                    .broken_bonds = static_cast<std::int64_t>(s.broken_bonds()),
                    .step = static_cast<std::int64_t>(n)});

@@ -33,11 +33,13 @@ inline void genesis(sim_t& s, const rptdem::io::config& cfg, const kappa_setting
   // The expansion leaves tens of MPa in the box; the walls must be free to relieve it
   // before the bonds are installed (else the sample is bonded under a locked-in stress).
   g.servo_v_max = cfg.get<double>("sample.servo_v_max");
-  prog.update({.stage = "genesis", .step = 0});
   // Genesis is preparation: its RPT clock must not depend on the creep kappa, so that runs
   // differing only in kappa.hold_max start from the same bonded sample (kappa convergence).
   s.set_kappa(kappa.genesis);
-  c.genesis = engine::radius_expansion(s, g, c.box);
+  c.genesis = engine::radius_expansion(s, g, c.box, [&prog](const std::string& phase, double f,
+                                                            std::uint64_t step) {
+    prog.update({.stage = phase, .fraction = f, .step = static_cast<std::int64_t>(step)});
+  });
   // Bonds installed into a sample that is not at rest lock in its unbalanced stress.
   if (!c.genesis.static_reached)
     throw io::config_error(

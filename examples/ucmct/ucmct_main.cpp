@@ -5,7 +5,8 @@
 // sigma_peak, E and nu; the original then runs the creep stages at fractions of that
 // measured sigma_peak, each a ramp plus a hold of creep.stage_lab_h of lab time, stopping at
 // creep failure.
-//   rptdem_ucmct --config examples/ucmct/ucmct.toml --preset quick --out out/ucmct_quick
+//   rptdem_ucmct --preset quick --out out/ucmct_quick
+// The program is built with ucmct.toml (io/case_config.hpp): --config FILE replaces it.
 // A killed run resumes from its last creep checkpoint (DIR/restart.ckpt) with the same options
 // plus --restart out/ucmct_quick/restart.ckpt. A folder that holds a run is not overwritten
 // unless --force is given (io/run_folder.hpp); DIR/run_state records how the run ended.
@@ -25,6 +26,7 @@
 #include "engine/output.hpp"
 #include "engine/protocol.hpp"
 
+#include "io/case_config.hpp"
 #include "io/cli.hpp"
 #include "io/files.hpp"
 #include "io/output.hpp"
@@ -91,7 +93,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   engine::configure_from(s, cfg);
   engine::validate_bound(
       s, cfg, rptdem::vec<Dim>(cfg.get<double>("sample.width"), cfg.get<double>("sample.height")));
-  io::progress prog(io::progress::options{.quiet = opt.quiet});
+  io::progress prog(opt.progress_options());
   creep_state c;
   engine::protocol<sim_t> pr;  // its stages are built below, the same on both paths
   std::uint64_t rows_at_checkpoint = 0;
@@ -144,6 +146,7 @@ int main(int argc, char** argv) {
                                      "short-term test, multistage creep to failure.",
                       .default_out = "out/ucmct",
                       .keys = &schema,
+                      .builtin = io::case_config,
                       .threads_key = "output.threads_hint"},
                      run);
 }

@@ -29,6 +29,16 @@ if(TARGET rptdem_ucmct AND TARGET rptdem_creep_signature)
   endif()
 endif()
 
+# rptdem_ucmct from an empty folder without --config (the built-in ucmct.toml): the presets,
+# a tiny run's progress in a log, and a rerun from its config.toml (about 15 s).
+if(TARGET rptdem_ucmct)
+  add_test(NAME ucmct_builtin_config
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:rptdem_ucmct>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/builtin_config
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/builtin_run.cmake)
+  set_tests_properties(ucmct_builtin_config PROPERTIES LABELS case TIMEOUT 120)
+endif()
+
 # scripts/seed_ensemble.sh: its argument errors, and a creep-only rerun (--peaks-from) that
 # reproduces the full run (one reduced quick seed; about 1 min on 2 cores).
 if(TARGET rptdem_ucmct AND TARGET rptdem_creep_signature AND TARGET rptdem_history_mean)

@@ -27,6 +27,8 @@ inline io::schema driver_schema() {
   s.integer("output.vtk_every", 0, "-", "snapshot interval [steps] (0: stage ends only)", non_negative());
   s.integer("checkpoint.every", 0, "-", "checkpoint interval [steps] (0: stage ends only)", non_negative());
   s.add_preset("quick",
+               "description = \"a 4 mm x 8 mm 2D sample: genesis, installation, two short creep "
+               "stages (seconds)\"\n"
                "[sample]\nwidth = 0.004\nheight = 0.008\nr_min = 1.5e-4\nr_max = 2.5e-4\n"
                "grow_steps = 2000\nsettle_max = 40000\n"
                "[lm]\nemod = 1e9\n[fj]\nemod = 1e9\nsigma_c = 1e6\nsigma_c_sd = 2e5\n"

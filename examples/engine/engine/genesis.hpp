@@ -13,6 +13,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace rptdem::engine {
@@ -82,10 +84,17 @@ double box_porosity(const Sim& s, const box<Sim::dim>& b) {
   return 1.0 - vs / b.volume(s);
 }
 
+/// Told where a genesis is, for a progress line: its phase ("genesis: radius expansion", ...),
+/// the share of the phase done (of its step limit while it equilibrates) and the steps so far.
+using genesis_progress =
+    std::function<void(const std::string& phase, double fraction, std::uint64_t step)>;
+
 /// Builds the box and the grains in s (which must be empty) and equilibrates at sigma0.
-/// The laws' params and the host settings must be set before.
+/// The laws' params and the host settings must be set before. `report`, if set, is called at
+/// each phase's start and every 100 steps; it only reads.
 template <class Sim>
-genesis_report radius_expansion(Sim& s, const genesis_spec<Sim::dim>& g, box<Sim::dim>& b) {
+genesis_report radius_expansion(Sim& s, const genesis_spec<Sim::dim>& g, box<Sim::dim>& b,
+                                const genesis_progress& report = {}) {
   constexpr int Dim = Sim::dim;
   g.validate();
   const vec<Dim> lo = vec<Dim>::Zero();
@@ -158,7 +167,11 @@ genesis_report radius_expansion(Sim& s, const genesis_spec<Sim::dim>& g, box<Sim
     settle.on_start = [&](Sim& sim) { sim.set_friction(mu_grains); };
   }
   pr.stages.push_back(settle);
-  while (!pr.done()) pr.advance(s);
+  while (!pr.done()) {
+    if (report && (!pr.started || s.step_count() % 100 == 0))
+      report(pr.stages[pr.index].name, pr.started ? pr.fraction(s) : 0.0, s.step_count());
+    pr.advance(s);
+  }
   rep.steps = s.step_count();
   rep.porosity = box_porosity(s, b);
   rep.static_reached = settled(s);
