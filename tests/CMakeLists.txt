@@ -36,11 +36,16 @@ if(RPTDEM_ENGINE_TEST_SOURCES AND TARGET rptdem_engine)
 endif()
 
 # Packaging: consume the installed package with find_package, and the tree with
-# add_subdirectory (skipped under sanitizers: it rebuilds from scratch and proves nothing new).
+# add_subdirectory (skipped under sanitizers: it rebuilds from scratch and proves nothing new);
+# with the examples, install this tree's `examples` component (no rebuild) and run it.
 if(NOT RPTDEM_SANITIZE)
+  set(_examples OFF)
+  if(TARGET rptdem_ucmct AND TARGET rptdem_engine_run AND TARGET rptdem_creep_signature)
+    set(_examples ON)
+  endif()
   add_test(NAME packaging
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run.sh
-                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${_examples})
   set_tests_properties(packaging PROPERTIES TIMEOUT 600)
 endif()
 

@@ -32,6 +32,7 @@ target_link_libraries(rptdem_creep_signature PRIVATE rptdem_creep_signature_lib 
 add_executable(rptdem_history_mean history_mean_main.cpp)
 target_link_libraries(rptdem_history_mean PRIVATE rptdem_creep_signature_lib CLI11::CLI11
                       rptdem_project_options)
+rptdem_install_programs(rptdem_creep_signature rptdem_history_mean)
 
 if(RPTDEM_BUILD_TESTS)
   # The CLI on a synthetic multistage history: exact exit codes (0 met, 1 not met, 2 bad input).
