@@ -6,7 +6,9 @@
 #include "rptdem/kinetics/rate_laws.hpp"
 #include "rptdem/kinetics/rpt.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 using namespace rptdem;
@@ -254,4 +256,55 @@ TEST_CASE("coupling variants") {
     CHECK(rpt<>::friction(p, 0.4, rate * dt, dt, 1.0) == 0.4);
     CHECK_FALSE(rpt<>::relax(p, 0.5 * fn, fn, ks, 1.0, 1.0).crept);
   }
+}
+
+namespace {
+// The u form of theory §1.6.4 in long double (64-bit mantissa): 2^11 times finer than the
+// double implementation, so its relative error is a bound on the code's own.
+struct ld_step {
+  long double m1, drop;
+};
+ld_step long_double_step(double beta_d, double m0_d, double c_d) {
+  const long double beta = beta_d, m0 = m0_d, c = c_d;
+  const long double u0 = std::exp(-beta * m0), w0 = -std::expm1(-beta * m0);
+  const long double e1 = -std::expm1(-c), q = std::exp(-c);
+  const long double den = (1.0L + q) + u0 * e1;
+  const long double g = e1 * w0 * (1.0L + u0) / (den * u0);
+  const long double u1 = (e1 + u0 * (1.0L + q)) / den;
+  const long double drop = std::log1p(g) / beta;
+  const long double m1 = u1 < 0.5L ? -std::log(u1) / beta : -std::log1p(-2.0L * q * w0 / den) / beta;
+  return {m1, drop};
+}
+}  // namespace
+
+TEST_CASE("relaxation step against a long-double evaluation on both sides of every branch") {
+  // The step switches between series and transcendental forms at C = 1e-3 and g = 1e-3,
+  // between exp and expm1 at beta m0 = ln 2 and C = ln 2, and between computing m1 and the
+  // drop at m1 = m0/2; the grid brackets each switch.
+  const auto p = presets::slate();
+  std::vector<double> xs{1e-12, 1e-6, 1e-4, 0.01, 0.5, 0.69, 0.6931471805599453, 0.7, 1.0,
+                         3.0, 10.0, 30.0, 100.0};
+  std::vector<double> cs{1e-30, 1e-15, 1e-9, 1e-6, 1e-4, 9.99e-4, 1e-3, 1.001e-3, 1e-2, 0.1,
+                         0.69, 0.7, 1.0, 3.0, 20.0};
+  std::vector<std::pair<double, double>> grid;  // (beta m0, C)
+  for (double x : xs) {
+    for (double c : cs) grid.emplace_back(x, c);
+    for (double g : {0.999e-3, 1.001e-3}) grid.emplace_back(x, g / std::sinh(x));  // g ~ C sinh
+  }
+  double worst_m1 = 0.0, worst_drop = 0.0;
+  for (const auto& [x, c] : grid) {
+    const double m0 = x / p.beta;
+    const relax_step s = sinh_law::step(p, m0, c);
+    const ld_step ref = long_double_step(p.beta, m0, c);
+    if (ref.m1 > 1e-300L)  // the reference has a wider exponent range than a double
+      worst_m1 = std::max(worst_m1, static_cast<double>(std::fabs(s.m1 - ref.m1) / ref.m1));
+    if (ref.drop > 1e-300L)
+      worst_drop = std::max(worst_drop, static_cast<double>(std::fabs(s.drop - ref.drop) / ref.drop));
+    CHECK(s.m1 >= 0.0);
+    CHECK(s.m1 <= m0);
+    CHECK(s.drop >= 0.0);
+  }
+  CHECK(worst_m1 < 1e-13);
+  CHECK(worst_drop < 1e-13);
+  MESSAGE("worst relative error: m1 " << worst_m1 << ", drop " << worst_drop);
 }

@@ -52,28 +52,69 @@ struct sinh_law {
   static double relax(const rpt_params& p, double m0, double c) { return step(p, m0, c).m1; }
 
   /// m0 - m1 with full relative precision when the drop is tiny (m0 - m1 from relax() loses
-  /// it to cancellation): m0 - m1 = ln(u1/u0)/beta, u1 - u0 = e1 (1 - u0^2) / den.
-  /// Returns a non-finite value when u0 underflows; the caller then uses m0 - relax().
+  /// it to cancellation): m0 - m1 = ln(u1/u0)/beta, u1 - u0 = e1 (1 - u0^2) / den, with
+  /// u = exp(-beta m), e1 = 1 - exp(-C), den = 1 + exp(-C) + u0 e1. Whichever of m1 and the
+  /// drop is the smaller is computed directly, the other by difference.
   static double drop(const rpt_params& p, double m0, double c) { return step(p, m0, c).drop; }
 
-  /// relax() and drop() together, sharing the transcendental functions (the hot path).
+  /// relax() and drop() together (the hot path): one transcendental call for a small step,
+  /// three otherwise, each result to a few ulps.
   static relax_step step(const rpt_params& p, double m0, double c) {
+    if (!(c > 0.0)) return {m0, 0.0};
     const double beta = p.beta;
-    const double u0 = std::exp(-beta * m0);
-    const double one_minus_u0 = -std::expm1(-beta * m0);
-    const double e1 = -std::expm1(-c);
-    const double q = c < 0.25 ? 1.0 - e1 : std::exp(-c);  // one exp saved where 1 - e1 is exact to an ulp
-    const double den = (1.0 + q) + u0 * e1;
-    const double u1 = (e1 + u0 * (1.0 + q)) / den;
+    const rate_terms x = exp_terms(beta * m0);  // u0 = exp(-beta m0), w0 = 1 - u0
+    const rate_terms y = c <= series_limit ? series_terms(c) : exp_terms(c);  // q, e1 = 1 - q
+    const double den = (1.0 + y.u) + x.u * y.w;
+    // u1/u0 - 1 = e1 (1 - u0^2) / (den u0); inf when u0 underflows.
+    const double g = y.w * x.w * (1.0 + x.u) / (den * x.u);
     relax_step r;
-    r.m1 = u1 < 0.5 ? -std::log(u1) / beta : -std::log1p(-2.0 * q * one_minus_u0 / den) / beta;
-    if (r.m1 > 0.5 * m0) {
-      r.drop = std::log1p(e1 * one_minus_u0 * (1.0 + u0) / (den * u0)) / beta;
-      if (!(r.drop >= 0.0 && r.drop <= m0)) r.drop = m0 - r.m1;  // u0 underflowed
-    } else {
+    if (g <= series_limit && c <= series_limit) {  // then beta drop ~ g << beta m0
+      r.drop = log1p_series(g) / beta;
+      r.m1 = m0 - r.drop;
+      return r;
+    }
+    const double u1 = (y.w + x.u * (1.0 + y.u)) / den;
+    if (u1 * u1 < x.u) {  // m1 > m0/2: the drop is the accurate quantity
+      r.drop = std::log1p(g) / beta;
+      r.m1 = m0 - r.drop;
+    } else {  // m1 <= m0/2: m1 is; 1 - u1 = 2 q w0 / den without cancellation
+      r.m1 = u1 < 0.5 ? -std::log(u1) / beta : -std::log1p(-2.0 * y.u * x.w / den) / beta;
       r.drop = m0 - r.m1;
     }
     return r;
+  }
+
+ private:
+  /// Below this, the series of 1 - exp(-c) and of log1p(g) below, truncated after the sixth
+  /// power, are exact to 2e-19 relative (the first omitted term, z^6/7 at most).
+  static constexpr double series_limit = 1e-3;
+
+  struct rate_terms {
+    double u = 1.0;  ///< exp(-z)
+    double w = 0.0;  ///< 1 - exp(-z), to full relative precision
+  };
+
+  /// One call: expm1 where exp(-z) > 1/2 (its complement would cancel), exp elsewhere
+  /// (where 1 - exp(-z) >= 1/2 is exact to an ulp).
+  static rate_terms exp_terms(double z) {
+    if (z < 0.6931471805599453) {
+      const double em1 = std::expm1(-z);
+      return {1.0 + em1, -em1};
+    }
+    const double u = std::exp(-z);
+    return {u, 1.0 - u};
+  }
+
+  /// 1 - exp(-c) = c - c^2/2! + c^3/3! - ... - c^6/6!, for 0 <= c <= series_limit.
+  static rate_terms series_terms(double c) {
+    const double w =
+        c * (1.0 - c * (1.0 / 2 - c * (1.0 / 6 - c * (1.0 / 24 - c * (1.0 / 120 - c * (1.0 / 720))))));
+    return {1.0 - w, w};
+  }
+
+  /// log1p(g) = g - g^2/2 + g^3/3 - ... - g^6/6, for 0 <= g <= series_limit.
+  static double log1p_series(double g) {
+    return g * (1.0 - g * (1.0 / 2 - g * (1.0 / 3 - g * (1.0 / 4 - g * (1.0 / 5 - g * (1.0 / 6))))));
   }
 };
 
