@@ -337,7 +337,7 @@ TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of i
   a.lag_fraction = 0.5;
   a.relax_time = 2000.0 * h.s.dt();  // the cap passes kappa_min after 4e6 dt of RPT time
   const double t0 = h.s.t_rpt();
-  double sum = 0.0, worst = 0.0, growth_error = 0.0;
+  double sum = 0.0, worst = 0.0, growth_error = 0.0, window_dt = 0.0;
   std::uint64_t n = 0, k = 0, rule_breaks = 0, capped = 0, capped_pairs = 0;
   bool prev_capped = false;
   while (!pr.done()) {
@@ -345,7 +345,8 @@ TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of i
       sum += h.s.unbalanced_ratio() / 1e-3;
       ++n;
     }
-    const double before = h.s.kappa(), dt = h.s.dt();
+    const double before = h.s.kappa();
+    window_dt += h.s.dt();  // the engine's step may change within a window
     pr.advance(h.s);
     ++k;
     // The cap's time: since the stage settled (its first quasi-static window), else since
@@ -358,17 +359,17 @@ TEST_CASE("a lag-capped hold never lets the relaxation outlast lag_fraction of i
       const bool is_capped = a.next(before, mean) > kappa && kappa > a.kappa_min;
       if (is_capped) ++capped;
       // Two capped decisions in a row: kappa is the cap, which is proportional to the hold
-      // time, and that grew by every steps of kappa dt, so the ratio is exactly
-      // 1 + every lag_fraction dt / relax_time (1.05 here), not the rule's factor of 2.
+      // time, and that grew by the window's steps of kappa dt, so the ratio is exactly
+      // 1 + lag_fraction sum(dt) / relax_time (1.05 here), not the rule's factor of 2.
       if (is_capped && prev_capped) {
         ++capped_pairs;
-        const double expect =
-            1.0 + static_cast<double>(a.every) * a.lag_fraction * dt / a.relax_time;
+        const double expect = 1.0 + a.lag_fraction * window_dt / a.relax_time;
         growth_error = std::max(growth_error, std::fabs(kappa / before / expect - 1.0));
       }
       prev_capped = is_capped;
       sum = 0.0;
       n = 0;
+      window_dt = 0.0;
     }
     // The invariant, from the physics of the cap: kappa relax_time <= lag_fraction t_since.
     if (kappa > a.kappa_min)
