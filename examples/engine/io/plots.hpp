@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rptdem::io {
@@ -58,5 +59,24 @@ plot_result plot_png(const plot_spec& spec, const plot_options& options = {}) no
 
 /// True if `gnuplot` can be started and runs (`gnuplot --version` exits 0).
 bool gnuplot_available(const std::string& gnuplot = "gnuplot") noexcept;
+
+// The pieces plot_png is made of, for figures a column list cannot describe (overlays,
+// specimen views: io/creep_plots.hpp, io/specimen_plot.hpp).
+
+/// `s` as a gnuplot single-quoted string (a quote doubled, line breaks made spaces).
+std::string gnuplot_quote(std::string_view s);
+/// `s` as a gnuplot string expression that keeps its line breaks ('a'."\n".'b'), for titles.
+std::string gnuplot_lines(std::string_view s);
+
+/// The script's first lines: the pngcairo terminal if this gnuplot has it, else png, at
+/// width x height pixels, `enhanced` text (sub/superscripts, t_{hold}) or plain, the
+/// pngcairo font at font_size points.
+std::string gnuplot_terminal(int width, int height, bool enhanced = false, int font_size = 11);
+
+/// Writes `script` (a whole gnuplot program that sets its terminal and `set output` to `png`)
+/// beside `png` with extension ".gp", runs gnuplot on it and checks the PNG, as plot_png
+/// does: failures give ok = false, a message and the warning; nothing throws.
+plot_result run_gnuplot(const std::string& script, const std::filesystem::path& png,
+                        const plot_options& options = {}) noexcept;
 
 }  // namespace rptdem::io
