@@ -146,6 +146,8 @@ struct log_primary_result {
   double rank_correlation = std::numeric_limits<double>::quiet_NaN();  ///< Spearman(ln t, rate)
   double exponent = std::numeric_limits<double>::quiet_NaN();  ///< p of rate ~ t^-p (fit)
   double exponent_r2 = std::numeric_limits<double>::quiet_NaN();  ///< R^2 of ln rate on ln t
+  /// c of the same fit, ln rate = -p ln t + c (t since t_hold): the line a figure draws.
+  double exponent_intercept = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Damage-strain coupling on the log bins of the quasi-static part (theory §7.2.1, 7.2.2).

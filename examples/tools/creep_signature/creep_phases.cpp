@@ -67,6 +67,7 @@ log_primary_result log_primary(const log_bins& b, double T, double t_part,
   if (lt_pos.size() >= 3) {
     p.exponent = -f.slope;
     p.exponent_r2 = f.r2;
+    p.exponent_intercept = f.intercept;
   }
   p.pass = (p.ratio_infinite || p.ratio >= opt.primary_ratio_min) &&
            p.rank_correlation <= opt.primary_rank_max && p.exponent >= opt.primary_exponent_min;
