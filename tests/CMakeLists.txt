@@ -52,8 +52,8 @@ endif()
 file(GLOB RPTDEM_ENGINE_IO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine_io/*.cpp)
 if(RPTDEM_ENGINE_IO_TEST_SOURCES AND TARGET rptdem_engine_io)
   add_executable(rptdem_engine_io_tests ${RPTDEM_ENGINE_IO_TEST_SOURCES})
-  target_link_libraries(rptdem_engine_io_tests PRIVATE rptdem_engine_io doctest::doctest
-                        rptdem_project_options)
+  target_link_libraries(rptdem_engine_io_tests PRIVATE rptdem_engine_io rptdem_creep_plots
+                        doctest::doctest rptdem_project_options)
   add_test(NAME engine_io COMMAND rptdem_engine_io_tests)
 endif()
 

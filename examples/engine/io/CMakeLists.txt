@@ -28,3 +28,11 @@ target_link_libraries(rptdem_engine_io
 if(TARGET rptdem_project_options)
   target_link_libraries(rptdem_engine_io PRIVATE rptdem_project_options)
 endif()
+
+# The creep-hold figures (io/creep_plots.hpp) draw the creep-signature checker's rates and fit,
+# so they are a library of their own: the I/O layer stays free of the checker.
+add_library(rptdem_creep_plots STATIC src/creep_plots.cpp)
+target_link_libraries(rptdem_creep_plots PUBLIC rptdem_engine_io rptdem_creep_signature_lib)
+if(TARGET rptdem_project_options)
+  target_link_libraries(rptdem_creep_plots PRIVATE rptdem_project_options)
+endif()
