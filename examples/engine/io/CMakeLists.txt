@@ -15,6 +15,7 @@ add_library(rptdem_engine_io STATIC
   src/plots.cpp
   src/progress.cpp
   src/run_folder.cpp
+  src/specimen_plot.cpp
   src/summary.cpp
   src/vtk.cpp)
 target_include_directories(rptdem_engine_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
