@@ -4,5 +4,5 @@
 if(TARGET rptdem_engine AND TARGET rptdem_engine_io)
   add_executable(rptdem_ucmct ucmct_main.cpp)
   target_link_libraries(rptdem_ucmct PRIVATE rptdem_engine rptdem_creep_signature_lib
-                        rptdem_project_options)
+                        rptdem_creep_plots rptdem_project_options)
 endif()

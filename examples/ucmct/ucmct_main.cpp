@@ -11,13 +11,14 @@
 // unless --force is given (io/run_folder.hpp); DIR/run_state records how the run ended.
 // Outputs (docs/engine.md contract): DIR/history.csv (creep), DIR/short_term/history.csv,
 // DIR/summary.json, DIR/config.toml, DIR/creep_rate.csv, DIR/stages.csv, DIR/vtk/,
-// DIR/plots/*.png.
+// DIR/plots/*.png with the figures' data (ucmct_figures.hpp).
 #include "creep_protocol.hpp"
 #include "creep_state.hpp"
 #include "preparation.hpp"
 #include "specimen.hpp"
 #include "stage_report.hpp"
 #include "ucmct_config.hpp"
+#include "ucmct_figures.hpp"
 #include "ucmct_schema.hpp"
 #include "ucmct_summary.hpp"
 
@@ -120,6 +121,7 @@ int run(const io::config& cfg, const io::cli_options& opt) {
   } else {
     rec.open(out, rows_at_checkpoint, s.t_rpt());  // drops the rows written after the checkpoint
   }
+  const auto creep_start = creep_start_grains(out, s, restart);
   add_creep_stages(pr, k, c);
   c.creep_wall.start();
   if (const int rc = creep(s, pr, rec, c, cfg, k.creep, out, prog); rc != 0) {
@@ -129,6 +131,9 @@ int run(const io::config& cfg, const io::cli_options& opt) {
 
   auto stages = write_stage_tables(out.root, c, k.creep, s.step_count(), s.broken_bonds());
   write_creep_plots(rec, out, c.marks);
+  const std::string title = figure_title(cfg, s.P.size());
+  write_hold_figures(out, c, k, title);
+  write_specimen_figure(out, s, c, creep_start, title);
   write_ucmct_summary(out, cfg, k, c, s, std::move(stages), omp_get_max_threads());
   folder.mark(io::run_state::finished);
   return 0;

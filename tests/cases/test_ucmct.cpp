@@ -5,6 +5,8 @@
 // never from a previous run of the code.
 #include "stage_stats.hpp"
 
+#include "creep_signature/history.hpp"
+
 #include "engine/rate_watch.hpp"
 #include "engine/servo_watch.hpp"
 
@@ -14,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -310,6 +313,59 @@ nlohmann::json read_json(const fs::path& p) {
 
 bool non_empty(const fs::path& p) { return fs::exists(p) && fs::file_size(p) > 0; }
 
+/// Column `name` of a CSV the run wrote.
+std::vector<double> csv_column(const fs::path& p, const std::string& name) {
+  const auto t = rptdem::tools::read_csv_file(p.string());
+  return t.columns[t.index_of(name, "test")];
+}
+
+/// The figures' data (ucmct_figures.hpp) against the summary and the checker: each hold's
+/// creep curve ends at its creep strain, the rate legend's exponent is the checker's with the
+/// arguments of scripts/verdict_args.sh, the specimen has a row per grain and its crack
+/// events add up to the broken bonds.
+void check_figure_data(const fs::path& out, const nlohmann::json& j) {
+  const auto& stages = j.at("stages");
+  const auto stage = csv_column(out / "plots/creep_strain_holds.csv", "stage");
+  const auto t = csv_column(out / "plots/creep_strain_holds.csv", "t_since_hold_h");
+  const auto e = csv_column(out / "plots/creep_strain_holds.csv", "creep_strain");
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    INFO("stage " << k);
+    const auto last = std::find(stage.rbegin(), stage.rend(), static_cast<double>(k));
+    REQUIRE(last != stage.rend());
+    const auto at = static_cast<std::size_t>(stage.rend() - last) - 1;
+    CHECK(t[at] == doctest::Approx(stages[k].at("quasi_static_lab_h").get<double>()).epsilon(1e-12));
+    CHECK(e[at] == doctest::Approx(stages[k].at("creep_strain").get<double>()).epsilon(1e-12));
+  }
+
+  const fs::path verdict = out / "signatures_kappa.json";
+  char floor[32];
+  std::snprintf(floor, sizeof floor, "%.17g", j.at("config").at("kappa").at("hold_min").get<double>());
+  REQUIRE(run(std::string("\"") + CHECKER_EXE + "\" \"" + (out / "history.csv").string() +
+              "\" --time t_lab_h --strain axial_strain --stress axial_stress_Pa"
+              " --stress-target stress_target_Pa --hold-tolerance 0.005"
+              " --unbalanced unbalanced_ratio --static-ratio 1e-5 --kappa kappa --kappa-floor " +
+              floor + " --cracks cracks_total --failure-column failed" +
+              " --stress-per-mpa 1e6 --quiet -o \"" + verdict.string() + "\" > /dev/null") == 0);
+  const auto v = read_json(verdict);
+  const auto fit_stage = csv_column(out / "plots/creep_rate_fits.csv", "stage");
+  const auto p = csv_column(out / "plots/creep_rate_fits.csv", "exponent");
+  REQUIRE(fit_stage.size() == stages.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    INFO("stage " << k);
+    CHECK(fit_stage[k] == static_cast<double>(k));
+    const auto& q = v.at("stages").at(k).at("primary").at("exponent");
+    if (q.is_null()) CHECK(std::isnan(p[k]));
+    else CHECK(p[k] == q.get<double>());  // the same double
+    MESSAGE("stage " << k << ": p = " << p[k]);
+  }
+
+  CHECK(csv_column(out / "plots/specimen_final_grains.csv", "id").size() ==
+        j.at("grains").get<std::size_t>());
+  double bonds = 0.0;
+  for (double n : csv_column(out / "plots/specimen_final_cracks.csv", "count")) bonds += n;
+  CHECK(bonds == j.at("cracks_tension").get<double>() + j.at("cracks_shear").get<double>());
+}
+
 }  // namespace
 
 TEST_SUITE("ucmct_quick") {
@@ -324,7 +380,9 @@ TEST_SUITE("ucmct_quick") {
                           "short_term/history.csv", "plots/axial_strain_vs_lab_time.png",
                           "plots/strain_rate_vs_lab_time.png", "plots/cracks_vs_lab_time.png",
                           "short_term/plots/stress_strain.png", "vtk/particles.pvd",
-                          "vtk/contacts.pvd"})
+                          "vtk/contacts.pvd", "plots/creep_strain_holds.png",
+                          "plots/creep_strain_holds_log.png", "plots/creep_rate_holds.png",
+                          "plots/specimen_final.png"})
       CHECK_MESSAGE(non_empty(out / f), f);
     std::size_t vtp = 0;
     for (const auto& e : fs::directory_iterator(out / "vtk"))
@@ -428,6 +486,7 @@ TEST_SUITE("ucmct_quick") {
     // on the quick sample the 0.9 stage fails in a crack avalanche, a collapse.
     MESSAGE("tertiary stage 1, quasi-static part: " << s1.at("tertiary").dump());
     CHECK(s1.at("failure").at("pass").get<bool>());
+    check_figure_data(out, j);
   }
 }
 
@@ -526,7 +585,9 @@ TEST_SUITE("ucmct_restart") {
 
     // Byte-identical results (no short-term test here: sigma_peak is given).
     for (const char* f : {"history.csv", "stages.csv", "creep_rate.csv", "vtk/particles.pvd",
-                          "vtk/contacts.pvd"}) {
+                          "vtk/contacts.pvd", "plots/creep_strain_holds.csv",
+                          "plots/creep_rate_holds.csv", "plots/creep_rate_fits.csv",
+                          "plots/specimen_final_grains.csv", "plots/specimen_final_cracks.csv"}) {
       INFO(f);
       REQUIRE(non_empty(full / f));
       CHECK(read_bytes(full / f) == read_bytes(part / f));
