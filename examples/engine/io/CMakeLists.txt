@@ -15,6 +15,7 @@ add_library(rptdem_engine_io STATIC
   src/plots.cpp
   src/progress.cpp
   src/run_folder.cpp
+  src/specimen_plot.cpp
   src/summary.cpp
   src/vtk.cpp)
 target_include_directories(rptdem_engine_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -27,4 +28,12 @@ target_link_libraries(rptdem_engine_io
 # the project defines them.
 if(TARGET rptdem_project_options)
   target_link_libraries(rptdem_engine_io PRIVATE rptdem_project_options)
+endif()
+
+# The creep-hold figures (io/creep_plots.hpp) draw the creep-signature checker's rates and fit,
+# so they are a library of their own: the I/O layer stays free of the checker.
+add_library(rptdem_creep_plots STATIC src/creep_plots.cpp)
+target_link_libraries(rptdem_creep_plots PUBLIC rptdem_engine_io rptdem_creep_signature_lib)
+if(TARGET rptdem_project_options)
+  target_link_libraries(rptdem_creep_plots PRIVATE rptdem_project_options)
 endif()
