@@ -46,6 +46,20 @@ struct stage_record {
   double strain_collapse = std::nan("");  ///< axial strain at the onset [-]
 };
 
+}  // namespace ucmct
+
+// The records the checkpoint stores as their bytes, proven free of padding bytes (so that
+// equal states give equal files).
+template <>
+struct rptdem::io::padding_free<ucmct::stage_record>
+    : no_padding<ucmct::stage_record, double, double, double, std::uint64_t, std::uint64_t,
+                 double, double> {};
+template <>
+struct rptdem::io::padding_free<ucmct::sample_row>
+    : no_padding<ucmct::sample_row, double, double, double, double> {};
+
+namespace ucmct {
+
 struct creep_state {
   // The sample preparation and the short-term test.
   box_t box;

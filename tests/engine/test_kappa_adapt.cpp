@@ -9,6 +9,7 @@
 
 #if defined(RPTDEM_ENGINE_HAVE_IO)
 #include "io/checkpoint.hpp"
+#include "legacy_saver.hpp"
 #endif
 
 #include <cmath>
@@ -427,7 +428,7 @@ TEST_CASE("a run restarted in the middle of an adaptation window matches the uni
 namespace {
 // Writes the layout of version 2, where kappa followed the simulation's record.
 template <class W>
-struct v2_saver : engine::detail::saver<W> {
+struct v2_saver : test::raw_saver<W> {
   template <class S>
   void kappa(const S&) {}
 };
@@ -439,7 +440,7 @@ TEST_CASE("checkpoint: version 2 (kappa after the record) loads; version 1 is re
   s.set_kappa(3.5e4);
   {
     io::checkpoint_writer w(engine::checkpoint_kind<hyb2>(), 2);
-    v2_saver<io::checkpoint_writer> a{{w}};
+    v2_saver<io::checkpoint_writer> a{{{w}}};
     engine::detail::state_fields(s, a);
     w.put(s.kappa());
     w.commit(file);
@@ -455,7 +456,7 @@ TEST_CASE("checkpoint: version 2 (kappa after the record) loads; version 1 is re
   CHECK(t.step_count() == s.step_count());
   {
     io::checkpoint_writer w(engine::checkpoint_kind<hyb2>(), 1);
-    v2_saver<io::checkpoint_writer> a{{w}};
+    v2_saver<io::checkpoint_writer> a{{{w}}};
     engine::detail::state_fields(s, a);
     w.commit(file);
   }

@@ -16,21 +16,56 @@ using io_test::spit;
 
 namespace {
 
+// A record with padding (after r and after flags): written field by field.
 struct particle_rec {
   std::int64_t id;
   std::array<double, 3> x;
   float r;
   std::uint8_t flags;
 };
+void put_rec(checkpoint_writer& w, const particle_rec& p) {
+  w.put(p.id); w.put(p.x); w.put(p.r); w.put(p.flags);
+}
+particle_rec get_rec(checkpoint_reader& r) {
+  particle_rec p{};
+  r.get(p.id); r.get(p.x); r.get(p.r); r.get(p.flags);
+  return p;
+}
+// Records without padding: integers only (unique object representations), and one of
+// doubles that the host proves padding free.
+struct cell_rec {
+  std::uint32_t a, b;
+  std::int64_t c;
+};
+struct span_rec {
+  double lo, hi;
+};
+}  // namespace
+template <>
+struct rptdem::io::padding_free<span_rec> : no_padding<span_rec, double, double> {};
+namespace {
+
+// Padding is indeterminate, so a record with padding cannot be put or got whole.
+template <class T>
+concept puttable = requires(checkpoint_writer& w, const T& x) { w.put(x); };
+template <class T>
+concept gettable = requires(checkpoint_reader& r, T& x) { r.get(x); };
+static_assert(!puttable<particle_rec> && !puttable<std::vector<particle_rec>>);
+static_assert(!gettable<particle_rec> && !gettable<std::vector<particle_rec>>);
+static_assert(puttable<cell_rec> && puttable<span_rec> && puttable<std::array<float, 3>>);
+static_assert(puttable<std::vector<span_rec>> && gettable<std::vector<cell_rec>>);
+static_assert(!no_padding<particle_rec, std::int64_t, std::array<double, 3>, float,
+                          std::uint8_t>::value);
 
 checkpoint_writer sample_writer(std::uint32_t version = 2) {
   checkpoint_writer w("engine2d", version);
   w.put(std::int64_t{123456789012});
   w.put(std::nan("0x5a5a"));  // a NaN with a payload: the bytes must survive
   w.put(-0.0);
-  w.put(particle_rec{7, {0.1, 0.2, 0.3}, 0.5f, 3});
+  put_rec(w, particle_rec{7, {0.1, 0.2, 0.3}, 0.5f, 3});
   w.put(std::vector<double>{1.0 / 3.0, std::numeric_limits<double>::denorm_min(), 1e300});
-  w.put(std::vector<particle_rec>{{1, {1, 2, 3}, 1.f, 0}, {2, {4, 5, 6}, 2.f, 1}});
+  w.put(std::vector<cell_rec>{{1, 2, -3}, {4, 5, 6}});
+  w.put(std::vector<span_rec>{{1.0, 2.0}, {-0.0, 1e-300}});
   w.put(std::vector<int>{});
   w.put(std::string("config = \"toml\"\n\0embedded NUL", 30));
   w.put(std::string());
@@ -43,16 +78,21 @@ void check_sample(checkpoint_reader& r) {
   const double expect = std::nan("0x5a5a");
   CHECK(std::bit_cast<std::uint64_t>(nan) == std::bit_cast<std::uint64_t>(expect));
   CHECK(std::bit_cast<std::uint64_t>(r.get<double>()) == std::bit_cast<std::uint64_t>(-0.0));
-  const auto p = r.get<particle_rec>();
+  const auto p = get_rec(r);
   CHECK(p.id == 7);
   CHECK(p.x == std::array<double, 3>{0.1, 0.2, 0.3});
   CHECK(p.r == 0.5f);
   CHECK(p.flags == 3);
   CHECK(r.get_vector<double>() ==
         std::vector<double>{1.0 / 3.0, std::numeric_limits<double>::denorm_min(), 1e300});
-  const auto ps = r.get_vector<particle_rec>();
-  REQUIRE(ps.size() == 2);
-  CHECK(ps[1].x[2] == 6.0);
+  const auto cs = r.get_vector<cell_rec>();
+  REQUIRE(cs.size() == 2);
+  CHECK(cs[0].c == -3);
+  CHECK(cs[1].b == 5);
+  const auto ss = r.get_vector<span_rec>();
+  REQUIRE(ss.size() == 2);
+  CHECK(ss[0].hi == 2.0);
+  CHECK(std::bit_cast<std::uint64_t>(ss[1].lo) == std::bit_cast<std::uint64_t>(-0.0));
   CHECK(r.get_vector<int>().empty());
   CHECK(r.get_string() == std::string("config = \"toml\"\n\0embedded NUL", 30));
   CHECK(r.get_string().empty());

@@ -1,14 +1,19 @@
 // engine/checkpoint.hpp: the complete dynamic state of a simulation (and of its protocol
 // position) into a checkpoint archive and back, so a restarted run continues bit for bit.
-// The archive is any writer/reader with put(T)/put(vector<T>)/get(...) of trivially
-// copyable data (io/checkpoint.hpp: versioned, checksummed, atomic). Settings, law params
-// and the stage list are not stored: the host rebuilds them from its config (the driver
-// stores the resolved config in the checkpoint too), then calls load().
+// The archive is any writer/reader with put(T)/put(vector<T>)/get(...) of padding-free data
+// (io/checkpoint.hpp: versioned, checksummed, atomic). Records with padding are written field
+// by field and law states as their host-contract doubles (rptdem/core/host_contract.hpp), so
+// that equal states give byte-identical files. Settings, law params and the stage list are
+// not stored: the host rebuilds them from its config (the driver stores the resolved config
+// in the checkpoint too), then calls load().
 #pragma once
 
 #include "engine/protocol.hpp"
 #include "engine/simulation.hpp"
 
+#include "rptdem/core/host_contract.hpp"
+
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -18,8 +23,12 @@
 namespace rptdem::engine {
 
 // 2: adaptive kappa state; 3: kappa, owned by the simulation, stored with its clocks;
-// 4: the kappa controller's whole memory (settled start, rate anchors, collapse).
-inline constexpr std::uint32_t checkpoint_version = 4;
+// 4: the kappa controller's whole memory (settled start, rate anchors, collapse);
+// 5: records field by field and law states as doubles, no padding bytes (1-4 stored records
+// as their bytes, padding included; load() still reads 2-4).
+inline constexpr std::uint32_t checkpoint_version = 5;
+/// The first version that stores no record as its bytes.
+inline constexpr std::uint32_t checkpoint_field_version = 5;
 /// Oldest version load() accepts: version 1 did not store kappa, so a run restarted from it
 /// could not know the RPT time scale it was at.
 inline constexpr std::uint32_t checkpoint_min_version = 2;
@@ -49,11 +58,13 @@ void unflat(const std::vector<double>& f, std::vector<T>& v) {
   }
 }
 // The two directions of one field list (simulation::fields: its pieces' own lists in archive
-// order): an archive adapter applies `a(x)` to plain fields, `a.vecs(v)` to vectors of Eigen
-// vectors (stored flat), `a.flag(b)` to bools (one byte), `a.count(n, what)` to a size the
-// configuration fixes (written; read back and checked) and `a.kappa(c)` to the RPT time scale
-// of the run's clock (written with the clocks since version 3). One list, so the writer and
-// the reader cannot get out of step.
+// order): an archive adapter applies `a(x)` to plain padding-free fields, `a.vecs(v)` to
+// vectors of Eigen vectors (stored flat), `a.flag(b)` to bools (one byte), `a.record(x)` and
+// `a.records(v)` to records with a field list (T::fields(x, a)), `a.template states<Law>(v)`
+// to a vector of law states (the law's doubles, host contract pack/unpack), `a.count(n,
+// what)` to a size the configuration fixes (written; read back and checked) and `a.kappa(c)`
+// to the RPT time scale of the run's clock (written with the clocks since version 3). One
+// list, so the writer and the reader cannot get out of step.
 template <class W>
 struct saver {
   W& w;
@@ -62,6 +73,22 @@ struct saver {
   template <class T>
   void vecs(const std::vector<T>& v) { w.put(flat(v)); }
   void flag(bool b) { w.put(static_cast<std::uint8_t>(b ? 1 : 0)); }
+  template <class T>
+  void record(const T& x) { T::fields(x, *this); }
+  template <class T>
+  void records(const std::vector<T>& v) {
+    w.put(static_cast<std::uint64_t>(v.size()));
+    for (const auto& x : v) T::fields(x, *this);
+  }
+  template <class Law>
+  void states(const std::vector<typename Law::state>& v) {
+    w.put(static_cast<std::uint64_t>(v.size()));
+    std::array<double, host_traits<Law>::doubles> d{};
+    for (const auto& x : v) {
+      host_traits<Law>::pack(x, d.data());
+      w.put(d);
+    }
+  }
   void count(std::size_t n, const char*) { w.put(static_cast<std::uint64_t>(n)); }
   template <class S>
   void kappa(const S& s) { w.put(s.kappa()); }
@@ -69,6 +96,7 @@ struct saver {
 template <class R>
 struct loader {
   R& r;
+  bool raw() const { return r.version() < checkpoint_field_version; }
   template <class T>
   void operator()(T& x) { r.get(x); }
   template <class T>
@@ -78,6 +106,27 @@ struct loader {
     unflat(f, v);
   }
   void flag(bool& b) { b = r.template get<std::uint8_t>() != 0; }
+  template <class T>
+  void record(T& x) {
+    if (raw()) r.get_raw(x);
+    else T::fields(x, *this);
+  }
+  template <class T>
+  void records(std::vector<T>& v) {
+    if (raw()) return r.get_raw(v);
+    v.resize(static_cast<std::size_t>(r.count(1)));
+    for (auto& x : v) T::fields(x, *this);
+  }
+  template <class Law>
+  void states(std::vector<typename Law::state>& v) {
+    if (raw()) return r.get_raw(v);
+    std::array<double, host_traits<Law>::doubles> d{};
+    v.resize(static_cast<std::size_t>(r.count(sizeof d)));
+    for (auto& x : v) {
+      r.get(d);
+      x = host_traits<Law>::unpack(d.data());
+    }
+  }
   void count(std::size_t n, const char* what) {
     if (r.template get<std::uint64_t>() != n)
       throw std::runtime_error(std::string("engine checkpoint: ") + what +

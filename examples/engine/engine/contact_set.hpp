@@ -26,11 +26,23 @@ struct pair_contact {
   std::uint8_t image = 0;
   std::uint8_t active = 0;  ///< carried force at the last evaluation
   std::uint8_t keep = 0;    ///< its law wants it kept beyond the neighbour list (bonds)
+
+  /// The checkpoint fields (engine/checkpoint.hpp), K = pair_contact or const pair_contact.
+  template <class K, class A>
+  static void fields(K& k, A& a) {
+    a(k.i); a(k.j); a(k.h.model); a(k.h.index); a(k.image); a(k.active); a(k.keep);
+  }
 };
 
 struct wall_contact {
   std::uint32_t ball = 0, wall = 0;
   std::uint8_t active = 0;
+
+  /// The checkpoint fields (engine/checkpoint.hpp), K = wall_contact or const wall_contact.
+  template <class K, class A>
+  static void fields(K& k, A& a) {
+    a(k.ball); a(k.wall); a(k.active);
+  }
 };
 
 template <int Dim, class Model>
@@ -266,9 +278,13 @@ struct contact_set {
   /// The checkpoint fields of the contacts and their states (engine/checkpoint.hpp).
   template <class S, class A>
   static void fields(S& cs, A& a) {
-    a(cs.pairs);
-    model::for_each_law([&](auto I) { a(cs.pools.template get<decltype(I)::value>()); });
-    a(cs.walls); a(cs.wall_states);
+    a.records(cs.pairs);
+    model::for_each_law([&](auto I) {
+      constexpr std::size_t L = decltype(I)::value;
+      a.template states<typename model::template law<L>>(cs.pools.template get<L>());
+    });
+    a.records(cs.walls);
+    a.template states<wall_law>(cs.wall_states);
   }
   /// The checkpoint fields of the last results and the per-grain lists.
   template <class S, class A>

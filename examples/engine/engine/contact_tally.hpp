@@ -17,6 +17,12 @@ struct crack_event {
   std::uint64_t id1 = 0, id2 = 0;
   std::uint8_t mode = 0;   ///< 1 tension, 2 shear (rptdem::break_mode)
   std::uint8_t count = 0;  ///< elements of this mode that broke at once
+
+  /// The checkpoint fields (engine/checkpoint.hpp), E = crack_event or const crack_event.
+  template <class E, class A>
+  static void fields(E& e, A& a) {
+    a(e.t_mech); a(e.t_rpt); a(e.position); a(e.id1); a(e.id2); a(e.mode); a(e.count);
+  }
 };
 
 /// Energies summed over contacts (theory §2.7): strain is a value, the others totals.
@@ -36,7 +42,8 @@ struct contact_tally {
   /// The checkpoint fields (engine/checkpoint.hpp), T = contact_tally or const contact_tally.
   template <class T, class A>
   static void fields(T& t, A& a) {
-    a(t.cracks_tension); a(t.cracks_shear); a(t.cracks); a(t.energy);
+    a(t.cracks_tension); a(t.cracks_shear); a.records(t.cracks);
+    a(t.energy.strain); a(t.energy.slip); a(t.energy.creep); a(t.energy.dashpot);
     a(t.sum_contact_force); a(t.active_contacts); a(t.rebuilds);
   }
 };

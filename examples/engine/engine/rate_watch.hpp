@@ -11,9 +11,9 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <limits>
-#include <vector>
 
 namespace rptdem::engine {
 
@@ -49,14 +49,22 @@ class rate_watch {
   template <class W>
   void save(W& w) const {
     w.put(window_); w.put(factor_); w.put(floor_); w.put(rate_); w.put(min_); w.put(above_since_);
-    w.put(std::vector<sample>(samples_.begin(), samples_.end()));
+    w.put(static_cast<std::uint64_t>(samples_.size()));
+    for (const auto& x : samples_) {
+      w.put(x.t); w.put(x.strain);
+    }
   }
   template <class R>
   void load(R& r) {
     r.get(window_); r.get(factor_); r.get(floor_); r.get(rate_); r.get(min_); r.get(above_since_);
-    std::vector<sample> v;
-    r.get(v);
-    samples_.assign(v.begin(), v.end());
+    std::uint64_t n = 0;
+    r.get(n);
+    samples_.clear();
+    for (std::uint64_t k = 0; k < n; ++k) {  // a corrupt count ends at the payload's end
+      sample x{};
+      r.get(x.t); r.get(x.strain);
+      samples_.push_back(x);
+    }
   }
 
  private:

@@ -67,7 +67,7 @@ class wall_set {
       for (int k = 0; k < Dim; ++k) a(wl.origin[k]);
     a.count(ws.groups_.size(), "wall group");
     for (auto& g : ws.groups_) {
-      for (auto& x : g.axis) a(x);
+      for (auto& x : g.axis) a.record(x);
       for (int k = 0; k < Dim; ++k) {
         a(g.velocity[k]); a(g.displacement[k]); a(g.force[k]); a(g.stiffness[k]);
       }

@@ -80,6 +80,12 @@ struct axis_control {
   double sign = 1.0;          ///< +1 / -1: which direction of the axis loads the sample
   double gain_factor = 0.5;   ///< alpha_s in (0, 1) [-]
   double v_max = 0.02;        ///< servo speed limit [m/s]
+
+  /// The checkpoint fields (engine/checkpoint.hpp), C = axis_control or const axis_control.
+  template <class C, class A>
+  static void fields(C& c, A& a) {
+    a(c.mode); a(c.velocity); a(c.target); a(c.area); a(c.sign); a(c.gain_factor); a(c.v_max);
+  }
 };
 
 template <int Dim>

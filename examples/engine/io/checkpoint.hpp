@@ -11,10 +11,12 @@
 //         56    8  u64 FNV-1a 64 checksum of bytes [0, 56) followed by the payload
 //         64    n  payload: the host's put() calls, back to back, no padding
 //
-// put(T) writes the object representation of a trivially copyable T; put(vector<T>) writes a
-// u64 element count then the elements; put(string) a u64 byte count then the bytes. The
-// reader's get() calls must mirror the writer's put() calls. Bit-identical restart follows
-// because doubles are stored as their bytes.
+// put(T) writes the bytes of a padding-free T (padding_free below: numbers, enums, arrays of
+// them, records proven padding free); put(vector<T>) writes a u64 element count then the
+// elements; put(string) a u64 byte count then the bytes. Records with padding are written
+// field by field, so that equal values always give equal files (padding bytes hold whatever
+// the memory held). The reader's get() calls must mirror the writer's put() calls.
+// Bit-identical restart follows because doubles are stored as their bytes.
 //
 //     rptdem::io::checkpoint_writer w("engine2d", 1);
 //     w.put(step); w.put(t_dem); w.put(positions_flat); w.put(cfg.to_toml());
@@ -27,6 +29,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <array>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -40,9 +43,9 @@ inline constexpr std::uint32_t checkpoint_format_version = 1;
 inline constexpr std::size_t checkpoint_header_size = 64;
 inline constexpr std::size_t checkpoint_kind_max = 32;
 
-/// Customisation point: types whose bytes may be stored and restored verbatim. Defaults to
-/// trivially copyable non-pointer types. A host may specialise it for types it knows are
-/// safe to memcpy although not formally trivially copyable (e.g. fixed-size Eigen vectors):
+/// Customisation point: types whose bytes may be copied verbatim. Defaults to trivially
+/// copyable non-pointer types. A host may specialise it for types it knows are safe to
+/// memcpy although not formally trivially copyable (e.g. fixed-size Eigen vectors):
 ///     template <> struct rptdem::io::bitwise_serializable<Eigen::Vector2d> : std::true_type {};
 template <class T>
 struct bitwise_serializable
@@ -51,6 +54,29 @@ struct bitwise_serializable
 
 template <class T>
 concept BitwiseSerializable = bitwise_serializable<std::remove_cv_t<T>>::value;
+
+/// Customisation point: types whose bytes are their value, without padding, so that equal
+/// values store equal bytes: numbers and enums, std::arrays of them, and types with unique
+/// object representations (integer records without padding). A host declares a record of
+/// plain fields padding free through no_padding, which proves it from the fields' sizes:
+///     struct row { double t; std::uint64_t n; };
+///     template <> struct rptdem::io::padding_free<row> : rptdem::io::no_padding<row, double, std::uint64_t> {};
+/// Other records are written field by field.
+template <class T>
+struct padding_free : std::bool_constant<std::is_arithmetic_v<T> || std::is_enum_v<T> ||
+                                         std::has_unique_object_representations_v<T>> {};
+template <class T, std::size_t N>
+struct padding_free<std::array<T, N>> : padding_free<T> {};
+
+/// True when T's size is the sum of its fields' sizes (given in order) and each field is
+/// padding free: then T has no padding byte.
+template <class T, class... Fields>
+struct no_padding : std::bool_constant<sizeof(T) == (sizeof(Fields) + ... + std::size_t{0}) &&
+                                       (padding_free<Fields>::value && ...)> {};
+
+/// What put() and get() store: bytes that are the value, and nothing else.
+template <class T>
+concept Storable = BitwiseSerializable<T> && padding_free<std::remove_cv_t<T>>::value;
 
 /// FNV-1a 64-bit hash, continuing from `h` (so it can run over several buffers).
 std::uint64_t fnv1a64(const void* data, std::size_t n,
@@ -76,11 +102,11 @@ class checkpoint_writer {
   /// `kind`: 1..32 printable ASCII characters; otherwise std::invalid_argument.
   checkpoint_writer(std::string kind, std::uint32_t version);
 
-  template <BitwiseSerializable T>
+  template <Storable T>
   void put(const T& v) {
     put_bytes(&v, sizeof(T));
   }
-  template <BitwiseSerializable T>
+  template <Storable T>
   void put(const std::vector<T>& v) {
     put(static_cast<std::uint64_t>(v.size()));
     if (!v.empty()) put_bytes(v.data(), v.size() * sizeof(T));
@@ -118,24 +144,40 @@ class checkpoint_reader {
   checkpoint_reader(const std::filesystem::path& file, std::string_view expected_kind,
                     std::uint32_t max_version);
 
-  template <BitwiseSerializable T>
+  template <Storable T>
   T get() {
     T v;
     get_bytes(&v, sizeof(T));
     return v;
   }
-  template <BitwiseSerializable T>
+  template <Storable T>
   void get(T& v) {
     get_bytes(&v, sizeof(T));
   }
-  template <BitwiseSerializable T>
+  template <Storable T>
   void get(std::vector<T>& v) {
-    const std::uint64_t n = get<std::uint64_t>();
-    if (n > remaining() / (sizeof(T) == 0 ? 1 : sizeof(T))) fail_count(n, sizeof(T));
+    get_raw(v);
+  }
+  /// Reads a record, or a vector of records, that an older layout stored as its bytes
+  /// (padding included): for migrating such files only.
+  template <BitwiseSerializable T>
+  void get_raw(T& v) {
+    get_bytes(&v, sizeof(T));
+  }
+  template <BitwiseSerializable T>
+  void get_raw(std::vector<T>& v) {
+    const std::uint64_t n = count(sizeof(T));
     v.resize(static_cast<std::size_t>(n));
     if (n != 0) get_bytes(v.data(), static_cast<std::size_t>(n) * sizeof(T));
   }
-  template <BitwiseSerializable T>
+  /// Reads a u64 element count of a sequence of `elem`-byte elements; checkpoint_error if
+  /// the bytes left cannot hold them (no huge allocation from a corrupt count).
+  std::uint64_t count(std::size_t elem) {
+    const std::uint64_t n = get<std::uint64_t>();
+    if (n > remaining() / (elem == 0 ? 1 : elem)) fail_count(n, elem);
+    return n;
+  }
+  template <Storable T>
   std::vector<T> get_vector() {
     std::vector<T> v;
     get(v);
