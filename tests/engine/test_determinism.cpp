@@ -47,6 +47,7 @@ TEST_CASE("1 and 2 threads give bit-identical histories") {
   const hyb2& base = bonded_sample(b);
   const auto saved = engine::omp_min_items;
   engine::omp_min_items = 1;  // exercise the threaded paths on this small sample
+  engine::adapt_threads = false;  // on 2 threads, however slow they are on a loaded machine
   std::vector<double> h1, h2;
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
@@ -61,6 +62,7 @@ TEST_CASE("1 and 2 threads give bit-identical histories") {
     if (threads == 2) MESSAGE("cracks " << s.cracks_tension() << " tension, " << s.cracks_shear() << " shear");
   }
   engine::omp_min_items = saved;
+  engine::adapt_threads = true;
   omp_set_num_threads(1);
   REQUIRE(h1.size() > 3000);
   CHECK(bit_identical(h1, h2));

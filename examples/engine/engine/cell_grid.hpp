@@ -57,10 +57,10 @@ struct neighbour_pair {
   std::uint8_t image;  ///< domain image code of j as seen from i
 };
 
-/// All pairs with D - R_i - R_j < cutoff, sorted by (i, j).
+/// All pairs with D - R_i - R_j < cutoff, sorted by (i, j), on up to `threads` threads.
 template <int Dim>
 std::vector<neighbour_pair> find_pairs(const std::vector<vec<Dim>>& x, const std::vector<double>& r,
-                                       const domain<Dim>& dom, double cutoff) {
+                                       const domain<Dim>& dom, double cutoff, int threads) {
   const std::size_t n = x.size();
   std::vector<neighbour_pair> out;
   if (n < 2) return out;
@@ -162,7 +162,8 @@ std::vector<neighbour_pair> find_pairs(const std::vector<vec<Dim>>& x, const std
 
   std::vector<std::uint32_t> count(n + 1, 0);
   const auto ni = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(dynamic, 256) if (ni >= omp_min_items)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads) \
+    if (threads > 1 && ni >= omp_min_items)
   for (std::int64_t ii = 0; ii < ni; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     std::uint32_t k = 0;
@@ -171,7 +172,8 @@ std::vector<neighbour_pair> find_pairs(const std::vector<vec<Dim>>& x, const std
   }
   for (std::size_t i = 0; i < n; ++i) count[i + 1] += count[i];
   out.resize(count[n]);
-#pragma omp parallel for schedule(dynamic, 256) if (ni >= omp_min_items)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads) \
+    if (threads > 1 && ni >= omp_min_items)
   for (std::int64_t ii = 0; ii < ni; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     std::uint32_t k = count[i];

@@ -71,6 +71,9 @@ struct contact_set {
   /// contact index, with the piece2 bit where the grain is piece 2.
   std::vector<std::uint32_t> csr_start, csr;
   static constexpr std::uint32_t piece2 = 0x80000000u;
+  /// Grain i's wall contacts are walls[wall_start[i] .. wall_start[i + 1]) (they are sorted
+  /// by grain). Derived from walls: not stored in a checkpoint.
+  std::vector<std::uint32_t> wall_start;
 
   /// Merges the pairs a rebuild found (sorted by (i, j)). A new pair gets law 0's initial
   /// state at kin_of(i, j, image); a kept contact missing from the list gets image_of(i, j).
@@ -149,8 +152,9 @@ struct contact_set {
     wall_states = std::move(st);
   }
 
-  /// The per-grain contact lists of the current pairs, in contact order.
+  /// The per-grain lists of the current pairs, in contact order, and of the wall contacts.
   void build_lists(std::size_t grains) {
+    build_wall_lists(grains);
     csr_start.assign(grains + 1, 0);
     for (const auto& k : pairs) {
       ++csr_start[k.i + 1];
@@ -163,6 +167,12 @@ struct contact_set {
       csr[fill[pairs[c].i]++] = c;
       csr[fill[pairs[c].j]++] = c | piece2;
     }
+  }
+
+  void build_wall_lists(std::size_t grains) {
+    wall_start.assign(grains + 1, 0);
+    for (const auto& k : walls) ++wall_start[k.ball + 1];
+    for (std::size_t i = 0; i < grains; ++i) wall_start[i + 1] += wall_start[i];
   }
 
   /// Result slots for every contact (new contacts start with none).

@@ -21,6 +21,7 @@
 #include "engine/particles.hpp"
 #include "engine/reduce.hpp"
 #include "engine/run_clock.hpp"
+#include "engine/thread_team.hpp"
 #include "engine/time_step.hpp"
 #include "engine/verlet_skin.hpp"
 #include "engine/wall_set.hpp"
@@ -29,13 +30,16 @@
 #include "rptdem/core/host_contract.hpp"
 #include "rptdem/hybrid/hybrid.hpp"
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 namespace rptdem::engine {
@@ -188,16 +192,42 @@ class simulation {
   // ---------------------------------------------------------------------------------------
   // The cycle (theory §5.1, engine/cycle.hpp).
 
+  /// One step (theory §5.1): one parallel region, two when the grains used up the skin (the
+  /// rebuild runs between them, serially but for its pair search).
   void step() {
     if (nl_.stale()) rebuild();
     if (!(clock_.dt() > 0.0)) update_time_step();
+    const auto t0 = std::chrono::steady_clock::now();
     const double h = clock_.dt();
-    cycle::kick_drift(P, h);
-    walls_.move(h);
-    if (nl_.used_up(P, walls_.groups())) rebuild();
-    clock_.advance(h);
-    compute_forces();
-    cycle::damp_kick(P, h, settings.local_damping, settings.gravity);
+    const cycle::kick<Dim> k{h, settings.local_damping, settings.gravity};
+    const int nt = team_.size(std::max(P.size(), contacts_.pairs.size()));
+    scratch_.fit(contacts_.pairs.size(), contacts_.walls.size(), nt);
+    run_clock ahead = clock_;  // the clocks of the forces, unless a rebuild comes first
+    ahead.advance(h);
+    bool used_up = false;
+#pragma omp parallel num_threads(nt) if (nt > 1)
+    {
+#pragma omp single nowait
+      walls_.move(h);
+      const double moved2 = cycle::kick_drift(P, h, nl_.reference(), scratch_);
+      if (!nl_.used_up(moved2, walls_.groups())) {
+        forces(ahead, &k);
+      } else {
+#pragma omp single nowait
+        used_up = true;
+      }
+    }
+    if (used_up) {
+      rebuild();
+      clock_.advance(h);
+      scratch_.fit(contacts_.pairs.size(), contacts_.walls.size(), nt);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+      forces(clock_, &k);
+    } else {
+      clock_ = ahead;
+    }
+    team_.took(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+               !used_up);
     clock_.count_step();
     if (settings.dt_fixed <= 0.0 && settings.dt_every > 0 &&
         clock_.step_count() % settings.dt_every == 0)
@@ -213,9 +243,10 @@ class simulation {
   /// Note: this is a law evaluation, so incremental states advance by v dt (zero at rest).
   void compute_forces() {
     if (nl_.stale()) rebuild();
-    cycle::evaluate_pairs(contacts_, geometry(), params, clock_, tally_);
-    cycle::evaluate_walls(contacts_, P, walls_, wall_params, clock_, tally_);
-    cycle::accumulate(contacts_, P, walls_, wall_params, clock_, tally_);
+    const int nt = team_.size(std::max(P.size(), contacts_.pairs.size()));
+    scratch_.fit(contacts_.pairs.size(), contacts_.walls.size(), nt);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+    forces(clock_, nullptr);
   }
 
   /// Time step from the stiffness criterion of theory §5.3 (engine/time_step.hpp) times
@@ -238,7 +269,7 @@ class simulation {
     if (dom.any_periodic())
       for (auto& x : P.x) dom.wrap(x);
     shifts_.refresh(dom);
-    const auto found = find_pairs<Dim>(P.x, P.r, dom, nl_.cutoff());
+    const auto found = find_pairs<Dim>(P.x, P.r, dom, nl_.cutoff(), team_.current());
     contacts_.merge(
         found, params,
         [&](std::uint32_t i, std::uint32_t j, std::uint8_t image) { return pair_kin(i, j, image); },
@@ -324,9 +355,11 @@ class simulation {
   std::uint64_t broken_bonds() const { return tally_.cracks_tension + tally_.cracks_shear; }
   /// Contacts that carried force at the last step.
   std::uint64_t active_contacts() const { return tally_.active_contacts; }
+  /// Neighbour-list rebuilds so far.
+  std::uint64_t rebuilds() const { return tally_.rebuilds; }
 
   double kinetic_energy() const {
-    const auto s = fixed_order_sum<1>(P.size(), [&](std::size_t i, std::array<double, 1>& a) {
+    const auto s = fixed_order_sum<1>(P.size(), team_.current(), [&](std::size_t i, auto& a) {
       double e = 0.5 * P.mass[i] * P.v[i].squaredNorm();
       if constexpr (Dim == 2) e += 0.5 * P.inertia[i] * P.w[i] * P.w[i];
       else e += 0.5 * P.inertia[i] * P.w[i].squaredNorm();
@@ -338,7 +371,7 @@ class simulation {
   /// R_u = mean |sum F_b| / mean |F_c| (theory §5.6); 0 when no contact carries force.
   double unbalanced_ratio() const {
     if (tally_.active_contacts == 0 || P.size() == 0) return 0.0;
-    const auto s = fixed_order_sum<1>(P.size(), [&](std::size_t i, std::array<double, 1>& a) {
+    const auto s = fixed_order_sum<1>(P.size(), team_.current(), [&](std::size_t i, auto& a) {
       if (!(P.flags[i] & pf_fixed)) a[0] += P.f[i].norm();
     });
     const double mean_f = s[0] / static_cast<double>(P.size());
@@ -358,6 +391,7 @@ class simulation {
     a(s.next_id_);
     verlet_skin<Dim>::fields(s.nl_, a);
     contact_set<Dim, model>::result_fields(s.contacts_, a);
+    if constexpr (!std::is_const_v<S>) s.contacts_.build_wall_lists(s.P.size());  // derived
   }
 
  private:
@@ -369,7 +403,21 @@ class simulation {
   contact_tally<Dim> tally_;
   std::uint64_t next_id_ = 0;  ///< id of the next grain added
 
+  thread_team team_;             ///< the threads of the steps (no state of the run)
+  cycle::scratch<Dim> scratch_;  ///< the working memory of a step (no state of the run)
+
   cycle::pair_geometry<Dim> geometry() const { return {P, dom, shifts_}; }
+
+  /// Team function: the contacts' forces at the clocks c summed per grain, then the kick k
+  /// (none: forces only). Every thread of the region calls it.
+  void forces(const run_clock& c, const cycle::kick<Dim>* k) {
+    cycle::evaluate_walls(contacts_, P, walls_, wall_params, c, scratch_);
+    cycle::evaluate_pairs(contacts_, geometry(), params, c, scratch_);
+#pragma omp barrier
+#pragma omp single nowait
+    cycle::tally_step(contacts_, geometry(), walls_, scratch_, c, tally_);
+    cycle::accumulate(contacts_, P, k);
+  }
   kin_t pair_kin(std::uint32_t i, std::uint32_t j, std::uint8_t image) const {
     return grain_pair(P, i, j, vec_t(P.x[j] + shifts_.of(image, dom)), clock_);
   }

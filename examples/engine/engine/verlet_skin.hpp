@@ -5,12 +5,10 @@
 #pragma once
 
 #include "engine/particles.hpp"
-#include "engine/reduce.hpp"
 #include "engine/walls.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
@@ -45,18 +43,15 @@ class verlet_skin {
     skin_ = std::isfinite(rmin) ? 0.3 * rmin : 0.0;
   }
 
+  /// The grain centres at the last rebuild [m]; the cycle measures the grains' largest
+  /// squared displacement from them while it drifts them (cycle::kick_drift).
+  const std::vector<vec<Dim>>& reference() const { return x_ref_; }
+
   /// Whether grains or walls moved far enough since the last rebuild that a pair may have
-  /// come within reach unlisted.
-  bool used_up(const particles<Dim>& P, std::span<const wall_group<Dim>> groups) const {
+  /// come within reach unlisted; moved2 is the largest squared grain displacement [m^2].
+  bool used_up(double moved2, std::span<const wall_group<Dim>> groups) const {
     if (need_) return true;
-    const auto n = static_cast<std::int64_t>(P.size());
-    double m2 = 0.0;
-#pragma omp parallel for reduction(max : m2) schedule(static) if (n >= omp_min_items)
-    for (std::int64_t ii = 0; ii < n; ++ii) {
-      const auto i = static_cast<std::size_t>(ii);
-      m2 = std::max(m2, (P.x[i] - x_ref_[i]).squaredNorm());
-    }
-    const double dp = std::sqrt(m2);
+    const double dp = std::sqrt(moved2);
     double dw = 0.0;
     for (std::size_t g = 0; g < groups.size(); ++g)
       dw = std::max(dw, (groups[g].displacement - wall_ref_[g]).norm());
