@@ -26,11 +26,23 @@ struct pair_contact {
   std::uint8_t image = 0;
   std::uint8_t active = 0;  ///< carried force at the last evaluation
   std::uint8_t keep = 0;    ///< its law wants it kept beyond the neighbour list (bonds)
+
+  /// The checkpoint fields (engine/checkpoint.hpp), K = pair_contact or const pair_contact.
+  template <class K, class A>
+  static void fields(K& k, A& a) {
+    a(k.i); a(k.j); a(k.h.model); a(k.h.index); a(k.image); a(k.active); a(k.keep);
+  }
 };
 
 struct wall_contact {
   std::uint32_t ball = 0, wall = 0;
   std::uint8_t active = 0;
+
+  /// The checkpoint fields (engine/checkpoint.hpp), K = wall_contact or const wall_contact.
+  template <class K, class A>
+  static void fields(K& k, A& a) {
+    a(k.ball); a(k.wall); a(k.active);
+  }
 };
 
 template <int Dim, class Model>
@@ -59,6 +71,9 @@ struct contact_set {
   /// contact index, with the piece2 bit where the grain is piece 2.
   std::vector<std::uint32_t> csr_start, csr;
   static constexpr std::uint32_t piece2 = 0x80000000u;
+  /// Grain i's wall contacts are walls[wall_start[i] .. wall_start[i + 1]) (they are sorted
+  /// by grain). Derived from walls: not stored in a checkpoint.
+  std::vector<std::uint32_t> wall_start;
 
   /// Merges the pairs a rebuild found (sorted by (i, j)). A new pair gets law 0's initial
   /// state at kin_of(i, j, image); a kept contact missing from the list gets image_of(i, j).
@@ -137,8 +152,9 @@ struct contact_set {
     wall_states = std::move(st);
   }
 
-  /// The per-grain contact lists of the current pairs, in contact order.
+  /// The per-grain lists of the current pairs, in contact order, and of the wall contacts.
   void build_lists(std::size_t grains) {
+    build_wall_lists(grains);
     csr_start.assign(grains + 1, 0);
     for (const auto& k : pairs) {
       ++csr_start[k.i + 1];
@@ -151,6 +167,12 @@ struct contact_set {
       csr[fill[pairs[c].i]++] = c;
       csr[fill[pairs[c].j]++] = c | piece2;
     }
+  }
+
+  void build_wall_lists(std::size_t grains) {
+    wall_start.assign(grains + 1, 0);
+    for (const auto& k : walls) ++wall_start[k.ball + 1];
+    for (std::size_t i = 0; i < grains; ++i) wall_start[i + 1] += wall_start[i];
   }
 
   /// Result slots for every contact (new contacts start with none).
@@ -266,9 +288,13 @@ struct contact_set {
   /// The checkpoint fields of the contacts and their states (engine/checkpoint.hpp).
   template <class S, class A>
   static void fields(S& cs, A& a) {
-    a(cs.pairs);
-    model::for_each_law([&](auto I) { a(cs.pools.template get<decltype(I)::value>()); });
-    a(cs.walls); a(cs.wall_states);
+    a.records(cs.pairs);
+    model::for_each_law([&](auto I) {
+      constexpr std::size_t L = decltype(I)::value;
+      a.template states<typename model::template law<L>>(cs.pools.template get<L>());
+    });
+    a.records(cs.walls);
+    a.template states<wall_law>(cs.wall_states);
   }
   /// The checkpoint fields of the last results and the per-grain lists.
   template <class S, class A>
